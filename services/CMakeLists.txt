@@ -1,0 +1,1 @@
+tvmpc_add_subfolders()

@@ -1,0 +1,1 @@
+# Simulator bridge (issue 3): see docs/simulator.md
