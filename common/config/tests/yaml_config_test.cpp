@@ -1,0 +1,70 @@
+#include "common/config/yaml_config.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tvmpc::config {
+namespace {
+
+enum class Gait { kStand, kTrot };
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlConfig, ReadsTypedValuesAndNestedMaps) {
+  auto n = Node::FromString(
+      "rate_hz: 500\nname: wbc\nenabled: true\ngait: trot\nkp: [1, 2.5, 3]\n"
+      "limits: {tau_max_nm: 17.0}\nlegs: [{name: FR}, {name: FL}]\n",
+      "cfg.yaml");
+  EXPECT_DOUBLE_EQ(n.Get<double>("rate_hz"), 500.0);
+  EXPECT_EQ(n.Get<std::string>("name"), "wbc");
+  EXPECT_TRUE(n.Get<bool>("enabled"));
+  EXPECT_EQ(n.GetEnum<Gait>("gait", {{"stand", Gait::kStand}, {"trot", Gait::kTrot}}), Gait::kTrot);
+  Eigen::VectorXd kp = n.GetVector("kp", 3);
+  EXPECT_DOUBLE_EQ(kp(1), 2.5);
+  EXPECT_DOUBLE_EQ(n.Child("limits").Get<double>("tau_max_nm"), 17.0);
+  auto legs = n.ChildList("legs");
+  ASSERT_EQ(legs.size(), 2u);
+  EXPECT_EQ(legs[0].Get<std::string>("name"), "FR");
+  EXPECT_EQ(legs[1].Get<std::string>("name"), "FL");
+  EXPECT_EQ(n.GetOr<int>("absent", 7), 7);
+  EXPECT_NO_THROW(n.Finish());
+}
+
+TEST(YamlConfig, UnknownKeyNamesFileAndPath) {
+  auto n = Node::FromString("a: 1\nsub: {b: 2, typo_key: 3}\n", "x.yaml");
+  n.Get<int>("a");
+  n.Child("sub").Get<int>("b");
+  const std::string msg = ErrorOf([&] { n.Finish(); });
+  EXPECT_NE(msg.find("x.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("sub.typo_key"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key"), std::string::npos) << msg;
+}
+
+TEST(YamlConfig, MissingWrongTypeAndBadEnumAreClearErrors) {
+  auto n = Node::FromString("rate_hz: fast\ngait: gallopp\nkp: [1, 2]\nx: .nan\n", "y.yaml");
+  EXPECT_NE(ErrorOf([&] { n.Get<double>("missing_key"); }).find("'missing_key': missing"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { n.Get<double>("rate_hz"); }).find("expected a number, got 'fast'"), std::string::npos);
+  const std::string e = ErrorOf([&] { n.GetEnum<Gait>("gait", {{"stand", Gait::kStand}, {"trot", Gait::kTrot}}); });
+  EXPECT_NE(e.find("one of {stand, trot}"), std::string::npos) << e;
+  EXPECT_NE(ErrorOf([&] { n.GetVector("kp", 3); }).find("list of 3 numbers, got 2"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { n.Get<double>("x"); }).find("finite"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { n.Check(false, "rate_hz", "a positive number"); }).find("y.yaml: key 'rate_hz'"),
+            std::string::npos);
+}
+
+TEST(YamlConfig, SyntaxErrorsAndMissingFiles) {
+  const std::string syntax = ErrorOf([] { Node::FromString("a: [1, 2\nb: 3\n", "bad.yaml"); });
+  EXPECT_NE(syntax.find("bad.yaml:"), std::string::npos) << syntax;
+  EXPECT_NE(syntax.find("syntax error"), std::string::npos) << syntax;
+  EXPECT_NE(ErrorOf([] { Node::LoadFile("/nonexistent/file.yaml"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { Node::FromString("- 1\n- 2\n", "list.yaml"); }).find("mapping"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tvmpc::config
