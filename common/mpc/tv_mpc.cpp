@@ -1,0 +1,135 @@
+#include "common/mpc/tv_mpc.hpp"
+
+#include <chrono>
+
+namespace tvmpc::mpc {
+namespace {
+
+qp::Settings SolverSettings(const TvMpcConfig& config) {
+  qp::Settings s;
+  s.max_iterations = config.qp_max_iterations;
+  return s;
+}
+
+bool ValidSchedule(const HorizonSchedule& s, int horizon) {
+  if (s.horizon != horizon || !(s.dt_s > 0)) return false;
+  for (int k = 0; k < s.horizon; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!s.in_contact[k][leg]) continue;
+      if (!(s.mu[k][leg] > 0) || !(s.fz_max_n[k][leg] > 0) || !s.foot_position_world[k][leg].allFinite() ||
+          !s.plane_rotation[k][leg].allFinite()) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+void NormalizeQuaternionInto(const Eigen::Vector4d& hemisphere, State* x) {
+  Eigen::Vector4d q = x->segment<4>(kQuat);
+  const double norm = q.norm();
+  if (norm > 1e-12) q /= norm;
+  if (q.dot(hemisphere) < 0) q = -q;
+  x->segment<4>(kQuat) = q;
+}
+
+TvMpc::TvMpc(const TvMpcConfig& config)
+    : config_((ValidateTvMpcConfig(config), config)),
+      weights_(config.weights.StateDiagonal()),
+      solver_(kInputSize * config.horizon, kRowsPerFoot * kNumLegs * config.horizon, SolverSettings(config)) {
+  const int max_n = kInputSize * config_.horizon;
+  const int max_m = kRowsPerFoot * kNumLegs * config_.horizon;
+  result_.x.setZero(max_n);
+  result_.z.setZero(max_n);
+  result_.y.setZero(max_m);
+  for (auto& s : workspace_.bd) s.resize(kStateSize, kInputSize);
+}
+
+qp::Problem* TvMpc::ProblemFor(int n, int m) {
+  ++use_counter_;
+  CachedProblem* oldest = &problems_[0];
+  for (auto& slot : problems_) {
+    if (slot.n == n && slot.m == m) {
+      slot.last_use = use_counter_;
+      return &slot.problem;
+    }
+    if (slot.last_use < oldest->last_use) oldest = &slot;
+  }
+  oldest->problem.Resize(n, m);  // allocates: first time this size is met (warm-up)
+  oldest->n = n;
+  oldest->m = m;
+  oldest->last_use = use_counter_;
+  return &oldest->problem;
+}
+
+PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
+  const auto start = std::chrono::steady_clock::now();
+  const int N = config_.horizon;
+  output->horizon = N;
+  output->qp_iterations = 0;
+  for (int k = 0; k < N; ++k) output->forces[k].setZero();
+  auto finish = [&](PlannerStatus status) {
+    output->status = status;
+    output->solve_time_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    return status;
+  };
+
+  const MeasuredState& meas = input.measured;
+  if (!ValidSchedule(input.schedule, N) || !meas.position_world.allFinite() || !meas.velocity_world.allFinite() ||
+      !meas.orientation.coeffs().allFinite() || meas.orientation.norm() < 1e-6 || !meas.omega_world.allFinite()) {
+    return finish(PlannerStatus::kInvalidInput);
+  }
+  for (int n = 0; n <= N; ++n) {
+    if (!input.heuristic[n].allFinite() || input.heuristic[n].segment<4>(kQuat).norm() < 1e-6) {
+      return finish(PlannerStatus::kInvalidInput);
+    }
+  }
+  const State x0 = MakeState(config_.body, meas.position_world, meas.velocity_world, meas.orientation.normalized(),
+                             meas.omega_world);
+
+  // Linearization points (eq. 19): previous prediction shifted by one step, heuristic tail; heuristic on restart.
+  last_restarted_ = input.restart || !has_previous_;
+  for (int n = 0; n <= N; ++n) {
+    x_lin_[n] = (last_restarted_ || n == N) ? input.heuristic[n] : previous_prediction_[n + 1];
+    NormalizeQuaternionInto(n == 0 ? Eigen::Vector4d(x0.segment<4>(kQuat)) : Eigen::Vector4d(x_lin_[n - 1].segment<4>(kQuat)),
+                            &x_lin_[n]);
+  }
+  // Tracking reference: the linearization point (paper), optionally blended with the heuristic.
+  const double beta = config_.reference_blend;
+  for (int n = 0; n <= N; ++n) {
+    x_ref_[n] = x_lin_[n];
+    if (beta > 0) {
+      State h = input.heuristic[n];
+      NormalizeQuaternionInto(x_lin_[n].segment<4>(kQuat), &h);
+      x_ref_[n] = (1.0 - beta) * x_lin_[n] + beta * h;
+      NormalizeQuaternionInto(x_lin_[n].segment<4>(kQuat), &x_ref_[n]);
+    }
+  }
+
+  int n_vars = 0;
+  int n_rows = 0;
+  CondensedQpSize(input.schedule, &n_vars, &n_rows);
+  qp::Problem* problem = ProblemFor(n_vars, n_rows);
+  last_problem_ = problem;
+  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, input.schedule, x0, x_lin_.data(),
+                        x_ref_.data(), &workspace_, problem)) {
+    has_previous_ = false;
+    return finish(PlannerStatus::kInvalidInput);
+  }
+  const qp::Status qp_status = solver_.Solve(*problem, &result_);
+  output->qp_iterations = result_.iterations;
+  if (qp_status != qp::Status::kOptimal) {
+    has_previous_ = false;
+    return finish(PlannerStatus::kQpFailed);
+  }
+  RolloutCondensed(input.schedule, workspace_, x0, result_.x.head(n_vars), output->forces.data(),
+                   output->predicted.data());
+  for (int n = 0; n <= N; ++n) previous_prediction_[n] = output->predicted[n];
+  has_previous_ = true;
+  return finish(PlannerStatus::kOk);
+}
+
+}  // namespace tvmpc::mpc

@@ -1,0 +1,76 @@
+#pragma once
+// The time-varying MPC of the paper (eq. 17–28) as a Planner: a real-time-iteration scheme in which every Update()
+// linearizes the SRBM around the previous predicted trajectory shifted by one MPC step (eq. 19), with the last
+// step taken from the heuristic, condenses the QP and solves it.
+//
+//   Inputs:  PlannerInput — measured state, horizon schedule (contacts, footholds, plane rotations, μ, f_z,max per
+//            foot per step), heuristic x*_H[0..N], restart flag.
+//   Outputs: PlannerOutput — forces per step (world frame, zero for swing legs), predicted states x[0..N]
+//            (x[0] = measured), status, QP iterations, update time.
+//   Failure: invalid input (horizon ≠ config, non-finite data, μ ≤ 0…) → kInvalidInput; QP not optimal →
+//            kQpFailed (forces of the failed solve are not published: output forces are zero) and the next
+//            Update restarts from the heuristic. Never throws; no allocation after warm-up (see Update()).
+#include <array>
+#include <cstdint>
+
+#include "common/mpc/condensed_qp.hpp"
+#include "common/mpc/planner_interface.hpp"
+#include "common/mpc/tv_mpc_config.hpp"
+#include "common/qp/solver.hpp"
+
+namespace tvmpc::mpc {
+
+class TvMpc final : public Planner {
+ public:
+  // Throws std::invalid_argument (ValidateTvMpcConfig) on a bad config. Allocates all workspaces.
+  explicit TvMpc(const TvMpcConfig& config);
+
+  // One iteration P_k. Allocation-free once every QP size (number of stance feet over the horizon) met in a gait
+  // cycle has been seen: the QP storage is a small cache of problems keyed by size (kProblemCacheSize entries).
+  PlannerStatus Update(const PlannerInput& input, PlannerOutput* output) override;
+  const char* name() const override { return "tv_mpc"; }
+
+  // Forget the previous solution: the next Update starts from the heuristic (same as input.restart).
+  void Reset() { has_previous_ = false; }
+
+  const TvMpcConfig& config() const { return config_; }
+  // The QP of the last Update (nullptr before the first one): for --dump-qp and tests.
+  const qp::Problem* last_problem() const { return last_problem_; }
+  const qp::Result& last_result() const { return result_; }
+  // Linearization points x*_{k−1}[0..N−1] and tracking references x_ref[1..N] of the last Update.
+  const std::array<State, kMaxHorizon + 1>& linearization() const { return x_lin_; }
+  const std::array<State, kMaxHorizon + 1>& reference() const { return x_ref_; }
+  // True when the last Update started from the heuristic (first call, restart, or after a failure).
+  bool last_update_restarted() const { return last_restarted_; }
+
+  static constexpr int kProblemCacheSize = 8;
+
+ private:
+  qp::Problem* ProblemFor(int n, int m);
+
+  TvMpcConfig config_;
+  State weights_;
+  qp::Solver solver_;
+  qp::Result result_;
+  CondensedQpWorkspace workspace_;
+  struct CachedProblem {
+    int n = -1;
+    int m = -1;
+    std::uint64_t last_use = 0;
+    qp::Problem problem;
+  };
+  std::array<CachedProblem, kProblemCacheSize> problems_;
+  std::uint64_t use_counter_ = 0;
+  const qp::Problem* last_problem_ = nullptr;
+
+  bool has_previous_ = false;
+  bool last_restarted_ = true;
+  std::array<State, kMaxHorizon + 1> previous_prediction_{};
+  std::array<State, kMaxHorizon + 1> x_lin_{};
+  std::array<State, kMaxHorizon + 1> x_ref_{};
+};
+
+// Normalizes the quaternion of x and flips its sign into the hemisphere of `hemisphere` (q·h ≥ 0).
+void NormalizeQuaternionInto(const Eigen::Vector4d& hemisphere, State* x);
+
+}  // namespace tvmpc::mpc
