@@ -1,0 +1,345 @@
+// Unit tests of the typed DDS layer: RAII and moves, QoS profiles really applied, statuses
+// (deadline, liveliness, matching), WaitSet, allocation-free loop calls, the LowCmd checksum.
+// Every test uses its own DDS domain (derived from the test name and pid) on loopback.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <new>
+#include <string>
+#include <thread>
+
+#include "common/dds/dds.hpp"
+
+namespace {
+
+std::atomic<long> g_new_calls{0};
+
+}  // namespace
+
+// Counting allocator for the "no allocation in the loop" test (counts C++ allocations only;
+// Cyclone allocates through malloc internally, which this does not see).
+void* operator new(std::size_t size) {
+  g_new_calls.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace tvmpc::dds {
+namespace {
+
+using namespace std::chrono_literals;
+
+uint32_t UniqueDomain() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const size_t h = std::hash<std::string>{}(std::string(info->test_suite_name()) + info->name());
+  return 1 + static_cast<uint32_t>((h ^ static_cast<size_t>(getpid()) * 2654435761u) % 230);
+}
+
+class DdsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    setenv("CYCLONEDDS_URI", "file://" TVMPC_SOURCE_DIR "/configs/dds/loopback.xml", 1);
+  }
+  DdsTest() : participant_(UniqueDomain()) {}
+  Participant participant_;
+};
+
+TEST(ChecksumTest, MatchesHandComputedWords) {
+  msg::LowCmd cmd{};
+  cmd.tick = 0x0000000500000003ull;      // words 0x3, 0x5
+  cmd.stamp_ns = 0x0000001000000100ull;  // words 0x100, 0x10
+  cmd.motors[0].mode = 1;                // word 0x1
+  cmd.motors[0].kp = 1.0;                // 0x3FF0000000000000 -> words 0x0, 0x3FF00000
+  cmd.motors[11].tau = -2.0;             // 0xC000000000000000 -> words 0x0, 0xC0000000
+  const uint32_t expected = 0x3u ^ 0x5u ^ 0x100u ^ 0x10u ^ 0x1u ^ 0x3FF00000u ^ 0xC0000000u;
+  EXPECT_EQ(msg::ComputeChecksum(cmd), expected);
+  msg::SetChecksum(&cmd);
+  EXPECT_TRUE(msg::VerifyChecksum(cmd));
+  cmd.motors[5].q = 1e-300;  // any change of the payload must be detected
+  EXPECT_FALSE(msg::VerifyChecksum(cmd));
+}
+
+TEST(ChecksumTest, AllZeroCommandHasZeroChecksum) {
+  msg::LowCmd cmd{};
+  EXPECT_EQ(msg::ComputeChecksum(cmd), 0u);
+}
+
+TEST(MessagesTest, TopicNamesAndEnums) {
+  EXPECT_EQ(msg::TopicName("mc", msg::topic::kLowState), "rt/mc/low_state");
+  EXPECT_EQ(msg::TopicName("r2", msg::topic::kGroundTruth), "rt/r2/sim/ground_truth");
+  msg::Gait gait = msg::Gait::kStand;
+  EXPECT_TRUE(msg::FromU8(msg::ToU8(msg::Gait::kGallop), &gait));
+  EXPECT_EQ(gait, msg::Gait::kGallop);
+  EXPECT_FALSE(msg::FromU8(7, &gait));
+  EXPECT_EQ(gait, msg::Gait::kGallop);
+  EXPECT_STREQ(msg::EnumName(msg::Mode::kRecoveryStand), "recovery_stand");
+  msg::TerrainMode terrain_mode = msg::TerrainMode::kFlat;
+  EXPECT_TRUE(msg::EnumFromName("v_valley", &terrain_mode));
+  EXPECT_EQ(terrain_mode, msg::TerrainMode::kVValley);
+  EXPECT_FALSE(msg::EnumFromName("V_valley", &terrain_mode));
+  msg::Diagnostics diag{};
+  msg::CopyBounded(std::string(300, 'x'), diag.last_error);
+  EXPECT_EQ(std::strlen(diag.last_error), sizeof(diag.last_error) - 1);
+}
+
+TEST(ParticipantTest, BadDomainIdThrowsWithMessage) {
+  try {
+    Participant p(999);
+    FAIL() << "expected DdsError";
+  } catch (const DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("domain 999"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(DdsTest, MoveTransfersOwnership) {
+  Topic<msg::LowState> topic(participant_, "rt/test/low_state");
+  Writer<msg::LowState> writer(participant_, topic, TopicQos("low_state", false, true));
+  const dds_entity_t handle = writer.handle();
+  Writer<msg::LowState> moved(std::move(writer));
+  EXPECT_EQ(writer.handle(), 0);  // NOLINT(bugprone-use-after-move): moved-from is empty
+  EXPECT_EQ(moved.handle(), handle);
+  Participant other(participant_.domain_id());
+  const dds_entity_t other_handle = other.handle();
+  Participant target = std::move(other);
+  EXPECT_EQ(target.handle(), other_handle);
+  EXPECT_GT(dds_get_parent(moved.handle()), 0);  // still alive after the moves
+}
+
+TEST_F(DdsTest, DestroyDeletesHandle) {
+  Topic<msg::Estop> topic(participant_, "rt/test/estop");
+  dds_entity_t handle = 0;
+  {
+    Reader<msg::Estop> reader(participant_, topic, TopicQos("estop", false, false));
+    handle = reader.handle();
+    EXPECT_GT(dds_get_parent(handle), 0);
+  }
+  EXPECT_LT(dds_get_parent(handle), 0);  // deleted by the destructor
+}
+
+TEST_F(DdsTest, WriteThenTakeLatestAndTakeAll) {
+  Topic<msg::HighCmd> topic(participant_, "rt/test/high_cmd");
+  QosSettings qos{QosProfile::kCommand};
+  Writer<msg::HighCmd> writer(participant_, topic, qos);
+  Reader<msg::HighCmd> reader(participant_, topic, qos, 4);
+  ASSERT_TRUE(reader.WaitForWriters(1, DDS_SECS(5)));
+  msg::HighCmd cmd{};
+  for (int i = 1; i <= 7; ++i) {
+    cmd.sequence = static_cast<uint64_t>(i);
+    cmd.velocity_body[0] = 0.1 * i;
+    ASSERT_TRUE(writer.Write(cmd));
+  }
+  ASSERT_TRUE(reader.WaitForData(DDS_SECS(2)));
+  msg::HighCmd out[16] = {};
+  ASSERT_EQ(reader.TakeAll(out, 16), 7u);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(out[i].sequence, static_cast<uint64_t>(i + 1));
+  EXPECT_DOUBLE_EQ(out[6].velocity_body[0], 0.7);
+  for (int i = 8; i <= 13; ++i) {
+    cmd.sequence = static_cast<uint64_t>(i);
+    ASSERT_TRUE(writer.Write(cmd));
+  }
+  msg::HighCmd latest{};
+  ASSERT_TRUE(reader.TakeLatest(&latest));  // 6 samples > batch of 4: crosses batches
+  EXPECT_EQ(latest.sequence, 13u);
+  EXPECT_FALSE(reader.TakeLatest(&latest));
+  EXPECT_EQ(latest.sequence, 13u);
+}
+
+TEST_F(DdsTest, HistoryDepthOfProfilesIsApplied) {
+  Topic<msg::BodyState> topic(participant_, "rt/test/body_state");
+  Writer<msg::BodyState> writer(participant_, topic, QosSettings{QosProfile::kLockstep});
+  Reader<msg::BodyState> command(participant_, topic, QosSettings{QosProfile::kCommand});
+  Reader<msg::BodyState> lockstep(participant_, topic, QosSettings{QosProfile::kLockstep});
+  Reader<msg::BodyState> state(participant_, topic, QosSettings{QosProfile::kState});
+  ASSERT_TRUE(writer.WaitForReaders(3, DDS_SECS(5)));
+  msg::BodyState sample{};
+  for (int i = 0; i < 50; ++i) {
+    sample.tick = static_cast<uint64_t>(i);
+    ASSERT_TRUE(writer.Write(sample));
+  }
+  static msg::BodyState out[100];
+  EXPECT_EQ(command.TakeAll(out, 100), 10u);  // keep-last 10
+  EXPECT_EQ(out[9].tick, 49u);
+  EXPECT_EQ(lockstep.TakeAll(out, 100), 50u);  // keep-last 64
+  EXPECT_EQ(state.TakeAll(out, 100), 1u);      // keep-last 1
+  EXPECT_EQ(out[0].tick, 49u);
+}
+
+TEST_F(DdsTest, ReliableReaderRejectsBestEffortWriter) {
+  Topic<msg::LowState> topic(participant_, "rt/test/low_state");
+  Writer<msg::LowState> best_effort(participant_, topic, QosSettings{QosProfile::kState});
+  Reader<msg::LowState> reliable(participant_, topic, QosSettings{QosProfile::kLockstep});
+  Reader<msg::LowState> tolerant(participant_, topic, QosSettings{QosProfile::kState});
+  ASSERT_TRUE(tolerant.WaitForWriters(1, DDS_SECS(5)));
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(reliable.matched_writers(), 0);
+  EXPECT_GE(reliable.incompatible_qos_count(), 1);
+  EXPECT_GE(best_effort.incompatible_qos_count(), 1);
+  EXPECT_EQ(best_effort.matched_readers(), 1);
+}
+
+TEST_F(DdsTest, ProfilesSetTheExpectedPolicies) {
+  struct Case { QosProfile profile; dds_reliability_kind_t reliability; dds_durability_kind_t durability; };
+  for (const Case& c : {Case{QosProfile::kState, DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE},
+                        Case{QosProfile::kCommand, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE},
+                        Case{QosProfile::kLockstep, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE},
+                        Case{QosProfile::kLatched, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL}}) {
+    Qos qos(QosSettings{c.profile});
+    dds_reliability_kind_t reliability;
+    dds_duration_t blocking;
+    dds_durability_kind_t durability;
+    ASSERT_TRUE(dds_qget_reliability(qos.get(), &reliability, &blocking));
+    ASSERT_TRUE(dds_qget_durability(qos.get(), &durability));
+    EXPECT_EQ(reliability, c.reliability) << ProfileName(c.profile);
+    EXPECT_EQ(durability, c.durability) << ProfileName(c.profile);
+  }
+  EXPECT_EQ(TopicQos("low_state", false, false).profile, QosProfile::kState);
+  EXPECT_EQ(TopicQos("low_state", true, false).profile, QosProfile::kLockstep);
+  EXPECT_EQ(TopicQos("terrain", false, false).profile, QosProfile::kLatched);
+  EXPECT_EQ(TopicQos("mpc_plan", false, true).liveliness_lease_ns, kDefaultWriterLeaseNs);
+  EXPECT_THROW(Qos(QosSettings{QosProfile::kState, -1}), DdsError);
+}
+
+TEST_F(DdsTest, LatchedTopicReachesLateJoiner) {
+  Topic<msg::Terrain> topic(participant_, "rt/test/terrain");
+  Writer<msg::Terrain> writer(participant_, topic, TopicQos("terrain", false, true));
+  msg::Terrain terrain{};
+  terrain.num_planes = 2;
+  terrain.planes[1].mu = 0.7;
+  ASSERT_TRUE(writer.Write(terrain));
+  Reader<msg::Terrain> late(participant_, topic, TopicQos("terrain", false, false));
+  ASSERT_TRUE(late.WaitForData(DDS_SECS(5)));
+  msg::Terrain out{};
+  ASSERT_TRUE(late.TakeLatest(&out));
+  EXPECT_EQ(out.num_planes, 2);
+  EXPECT_DOUBLE_EQ(out.planes[1].mu, 0.7);
+}
+
+TEST_F(DdsTest, DeadlineMissedIsCounted) {
+  Topic<msg::LowState> topic(participant_, "rt/test/low_state");
+  QosSettings qos{QosProfile::kState};
+  qos.deadline_ns = DDS_MSECS(50);
+  Writer<msg::LowState> writer(participant_, topic, qos);
+  Reader<msg::LowState> reader(participant_, topic, qos);
+  ASSERT_TRUE(reader.WaitForWriters(1, DDS_SECS(5)));
+  msg::LowState sample{};
+  ASSERT_TRUE(writer.Write(sample));
+  std::this_thread::sleep_for(30ms);
+  EXPECT_EQ(reader.deadline_missed_count(), 0);
+  std::this_thread::sleep_for(300ms);  // >= 5 deadline periods without a sample
+  EXPECT_GE(reader.deadline_missed_count(), 3);
+  EXPECT_GE(writer.deadline_missed_count(), 3);
+}
+
+TEST_F(DdsTest, LivelinessLostAndRegained) {
+  Topic<msg::Diagnostics> topic(participant_, "rt/test/diagnostics");
+  QosSettings writer_qos{QosProfile::kCommand};
+  writer_qos.liveliness = Liveliness::kManualByTopic;
+  writer_qos.liveliness_lease_ns = DDS_MSECS(100);
+  Writer<msg::Diagnostics> writer(participant_, topic, writer_qos);
+  Reader<msg::Diagnostics> reader(participant_, topic, QosSettings{QosProfile::kCommand});
+  ASSERT_TRUE(reader.WaitForWriters(1, DDS_SECS(5)));
+  msg::Diagnostics sample{};
+  ASSERT_TRUE(writer.Write(sample));
+  std::this_thread::sleep_for(20ms);
+  EXPECT_EQ(reader.publisher_alive_count(), 1);
+  std::this_thread::sleep_for(400ms);  // no assertion for 4 lease periods
+  EXPECT_EQ(reader.publisher_alive_count(), 0);
+  EXPECT_EQ(reader.publisher_not_alive_count(), 1);
+  EXPECT_GE(writer.liveliness_lost_count(), 1);
+  ASSERT_TRUE(writer.Write(sample));
+  std::this_thread::sleep_for(20ms);
+  EXPECT_EQ(reader.publisher_alive_count(), 1);
+}
+
+TEST_F(DdsTest, DeletedWriterLeavesAliveCount) {
+  Topic<msg::Estop> topic(participant_, "rt/test/estop");
+  Reader<msg::Estop> reader(participant_, topic, TopicQos("estop", false, false));
+  {
+    Writer<msg::Estop> writer(participant_, topic, TopicQos("estop", false, true));
+    ASSERT_TRUE(reader.WaitForWriters(1, DDS_SECS(5)));
+    msg::Estop sample{};
+    ASSERT_TRUE(writer.Write(sample));
+    std::this_thread::sleep_for(20ms);
+    EXPECT_EQ(reader.publisher_alive_count(), 1);
+  }
+  std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(reader.matched_writers(), 0);
+  EXPECT_EQ(reader.publisher_alive_count(), 0);
+}
+
+TEST_F(DdsTest, WaitSetTimesOutThenReportsTheReaderWithData) {
+  Topic<msg::BodyState> body_topic(participant_, "rt/test/body_state");
+  Topic<msg::MpcPlan> plan_topic(participant_, "rt/test/mpc_plan");
+  Reader<msg::BodyState> body(participant_, body_topic, QosSettings{QosProfile::kCommand});
+  Reader<msg::MpcPlan> plan(participant_, plan_topic, QosSettings{QosProfile::kCommand});
+  Writer<msg::MpcPlan> plan_writer(participant_, plan_topic, QosSettings{QosProfile::kCommand});
+  WaitSet wait_set(participant_);
+  wait_set.Attach(body, 10);
+  wait_set.Attach(plan, 20);
+  size_t tokens[4] = {};
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(wait_set.Wait(DDS_MSECS(80), tokens, 4), 0);
+  const double waited_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(waited_ms, 70.0);
+  EXPECT_FALSE(body.WaitForData(DDS_MSECS(10)));
+  ASSERT_TRUE(plan_writer.WaitForReaders(1, DDS_SECS(5)));
+  msg::MpcPlan sample{};
+  sample.horizon = 10;
+  ASSERT_TRUE(plan_writer.Write(sample));
+  ASSERT_EQ(wait_set.Wait(DDS_SECS(2), tokens, 4), 1);
+  EXPECT_EQ(tokens[0], 20u);
+  std::thread waker([&] {
+    std::this_thread::sleep_for(20ms);
+    wait_set.Trigger();
+  });
+  msg::MpcPlan out{};
+  ASSERT_TRUE(plan.TakeLatest(&out));
+  EXPECT_EQ(out.horizon, 10);
+  ASSERT_EQ(wait_set.Wait(DDS_SECS(2), tokens, 4), 1);
+  EXPECT_EQ(tokens[0], WaitSet::kTriggerToken);
+  waker.join();
+  EXPECT_EQ(wait_set.Wait(DDS_MSECS(20), tokens, 4), 0);  // trigger was reset
+}
+
+TEST_F(DdsTest, LoopCallsDoNotAllocate) {
+  Topic<msg::LowCmd> topic(participant_, "rt/test/low_cmd");
+  Writer<msg::LowCmd> writer(participant_, topic, QosSettings{QosProfile::kLockstep});
+  Reader<msg::LowCmd> reader(participant_, topic, QosSettings{QosProfile::kLockstep});
+  WaitSet wait_set(participant_);
+  wait_set.Attach(reader, 1);
+  ASSERT_TRUE(reader.WaitForWriters(1, DDS_SECS(5)));
+  msg::LowCmd cmd{};
+  msg::LowCmd out[8] = {};
+  size_t tokens[2];
+  ASSERT_TRUE(writer.Write(cmd));  // warm-up
+  ASSERT_TRUE(reader.TakeLatest(&out[0]));
+  const long before = g_new_calls.load();
+  size_t taken = 0;
+  for (int i = 0; i < 200; ++i) {
+    cmd.tick = static_cast<uint64_t>(i);
+    msg::SetChecksum(&cmd);
+    writer.Write(cmd);
+    reader.WaitForData(DDS_MSECS(100));
+    wait_set.Wait(0, tokens, 2);
+    if (i % 2 == 0) {
+      taken += reader.TakeLatest(&out[0]) ? 1 : 0;
+    } else {
+      taken += reader.TakeAll(out, 8);
+    }
+    (void)reader.matched_writers();
+    (void)reader.deadline_missed_count();
+  }
+  EXPECT_EQ(g_new_calls.load() - before, 0);
+  EXPECT_GE(taken, 190u);
+}
+
+}  // namespace
+}  // namespace tvmpc::dds
