@@ -245,7 +245,7 @@ def load_composition(path):
     for index, process in enumerate(processes):
         key = f"processes[{index}]"
         if process.name in seen:
-            raise FileError(path, process.line, f"{key}.name",
+            raise FileError(path, process.line_of("name"), f"{key}.name",
                             f"duplicate process name '{process.name}'")
         seen[process.name] = process
     services = {}
@@ -253,15 +253,15 @@ def load_composition(path):
         key = f"processes[{index}]"
         for dependency in process.after:
             if dependency not in seen:
-                raise FileError(path, process.line, f"{key}.after",
+                raise FileError(path, process.line_of("after"), f"{key}.after",
                                 f"unknown process '{dependency}' (processes: "
                                 f"{', '.join(seen)})")
             if dependency == process.name:
-                raise FileError(path, process.line, f"{key}.after",
+                raise FileError(path, process.line_of("after"), f"{key}.after",
                                 "a process cannot start after itself")
         if process.ready == "heartbeat":
             if process.service in services:
-                raise FileError(path, process.line, f"{key}.service",
+                raise FileError(path, process.line_of("service"), f"{key}.service",
                                 f"service name '{process.service}' is also used by process "
                                 f"'{services[process.service]}'; heartbeats could not be told "
                                 "apart")

@@ -287,7 +287,13 @@ class Supervisor:
                             f"({managed.restarts}/{spec.max_restarts}, policy "
                             f"{spec.restart_policy})")
             return
-        self._on_failure(managed, f"process {spec.name} {status}")
+        if failed:
+            self._on_failure(managed, f"process {spec.name} {status}")
+        elif spec.required:
+            self._finish(EXIT_FAILURE, f"required process {spec.name} {status} before the end of "
+                                       "the run; stopping everything")
+        else:
+            self.output.say(f"process {spec.name} {status}")
 
     def _on_failure(self, managed, text):
         if managed.spec.required:

@@ -1,0 +1,17 @@
+# Launcher and harness tests (Python unittest scripts; see docs/usage.md). They start real
+# processes; each test leases its own DDS domain, so they may run in parallel.
+
+function(tvmpc_python_test name script timeout)
+  add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS integration
+    ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+if(TVMPC_BUILD_TESTS)
+  tvmpc_python_test(launcher_validation test_validation.py 60)
+  tvmpc_python_test(launcher_domains test_domains.py 30)
+  # Heartbeats travel over real DDS through tvmpc_probe (services/probe).
+  if(TARGET tvmpc_probe)
+    tvmpc_python_test(launcher_lifecycle test_lifecycle.py 120)
+  endif()
+endif()
