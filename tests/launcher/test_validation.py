@@ -99,7 +99,7 @@ class CompositionValidation(unittest.TestCase):
                                            "ready: sometimes\n    restart"),
                               13, "processes[1].ready", "'heartbeat', 'none'")
         self.assert_one_error(GOOD.replace("dds_profile: null", "domain: 999"), 3, "domain",
-                              "0..232")
+                              "0..230")
         self.assert_one_error(GOOD + "stop_grace_s: soon\n", 16, "stop_grace_s",
                               "expected a number")
 

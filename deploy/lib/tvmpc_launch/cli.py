@@ -13,7 +13,7 @@ EXIT_USAGE = 2
 _EPILOG = """\
 composition file (every key is described in docs/usage.md):
   name, description, robot (default mc), dds_profile (default configs/dds/loopback.xml, null for
-  none), domain (auto | 0..232), time_mode (realtime | lockstep), stop_grace_s,
+  none), domain (auto | 0..230), time_mode (realtime | lockstep), stop_grace_s,
   heartbeat_timeout_s (default for processes), processes: list of
     name, executable (relative to the build dir), config (relative to the repo), args,
     lockstep_args, env, common_args, after, ready (heartbeat | none), service,
@@ -57,7 +57,7 @@ def _parser(repo):
                         help="run in lockstep time mode (adds each process's lockstep_args and "
                              "exports TVMPC_TIME_MODE=lockstep)")
     parser.add_argument("--domain", type=int, metavar="N",
-                        help="DDS domain id 0..232 (default: the composition's, else a free one "
+                        help="DDS domain id 0..230 (default: the composition's, else a free one "
                              f"in {domains.DOMAIN_MIN}..{domains.DOMAIN_MAX})")
     parser.add_argument("--record", metavar="PATH",
                         help="start the recorder (the process with record_arg) writing to PATH")
@@ -87,8 +87,8 @@ def main(argv=None):
     args = _parser(repo).parse_args(argv)
     build_dir = os.path.abspath(args.build_dir or os.environ.get("TVMPC_BUILD_DIR")
                                 or os.path.join(repo, "build"))
-    if args.domain is not None and not 0 <= args.domain <= 232:
-        return _usage_error(f"--domain: expected 0..232, got {args.domain}")
+    if args.domain is not None and not 0 <= args.domain <= 230:
+        return _usage_error(f"--domain: expected 0..230, got {args.domain}")
     for option in ("timeout", "duration"):
         value = getattr(args, option)
         if value is not None and value <= 0:

@@ -229,8 +229,8 @@ def load_composition(path):
     domain = top.raw("domain", "auto")
     if domain == "auto":
         domain = None
-    elif isinstance(domain, bool) or not isinstance(domain, int) or not 0 <= domain <= 232:
-        raise top.error("domain", f"expected 'auto' or an integer in 0..232, got {domain!r}")
+    elif isinstance(domain, bool) or not isinstance(domain, int) or not 0 <= domain <= 230:
+        raise top.error("domain", f"expected 'auto' or an integer in 0..230, got {domain!r}")
     time_mode = top.get_enum("time_mode", TIME_MODES, "realtime")
     stop_grace_s = top.get_float("stop_grace_s", 5.0, minimum=0.1)
     default_timeout_s = top.get_float("heartbeat_timeout_s", 15.0, minimum=0.1)
