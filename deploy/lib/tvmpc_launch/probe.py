@@ -23,6 +23,19 @@ def probe_path(build_dir):
     return os.environ.get("TVMPC_PROBE") or os.path.join(build_dir, PROBE_RELATIVE_PATH)
 
 
+# tvmpc::msg::Lifecycle values, in wire order (common/dds/messages.hpp).
+LIFECYCLE_STATES = ("starting", "inactive", "active", "degraded", "error", "stopping")
+
+
+def lifecycle_name(sample):
+    """The lifecycle state of a Diagnostics_ sample as text (the probe may print the number or
+    the name); None if absent."""
+    state = sample.get("lifecycle_state")
+    if isinstance(state, int) and 0 <= state < len(LIFECYCLE_STATES):
+        return LIFECYCLE_STATES[state]
+    return state if isinstance(state, str) else None
+
+
 def heartbeat_service(sample):
     """The service name in a Diagnostics_ sample (None if it has none)."""
     return sample.get("service_name") or sample.get("service")

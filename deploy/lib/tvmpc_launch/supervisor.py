@@ -217,23 +217,24 @@ class Supervisor:
                             f"'{spec.service}'")
 
     def _heartbeat_of(self, managed):
-        """Arrival time of the newest heartbeat of this instance of the process, or None."""
+        """(arrival time, sample) of the newest heartbeat of this instance of the process (the
+        pid in the heartbeat must be the process or in its process group), or (None, None)."""
         if self._board is None:
-            return None
+            return None, None
         latest = self._board.latest(managed.spec.service)
         if latest is None:
-            return None
+            return None, None
         arrival, sample = latest
         if arrival < managed.child.started_at:
-            return None
+            return None, None
         pid = sample.get("pid")
         if isinstance(pid, int) and pid > 0 and pid != managed.child.pid:
             try:
                 if os.getpgid(pid) != managed.child.pgid:
-                    return None
+                    return None, None
             except OSError:
-                return None
-        return arrival
+                return None, None
+        return arrival, sample
 
     def _check_process(self, managed, now):
         spec = managed.spec
@@ -242,14 +243,17 @@ class Supervisor:
             managed.returncodes.append(returncode)
             self._on_exit(managed, returncode)
             return
-        arrival = self._heartbeat_of(managed)
+        arrival, sample = self._heartbeat_of(managed)
         if managed.state == "starting":
             if arrival is not None:
                 managed.state = "ready"
                 managed.last_heartbeat = arrival
                 managed.ready_after_s = arrival - managed.child.started_at
+                state = probe.lifecycle_name(sample) or "unknown"
+                error = sample.get("last_error") or ""
                 self.output.say(f"{spec.name} is up (heartbeat after "
-                                f"{managed.ready_after_s:.1f} s)")
+                                f"{managed.ready_after_s:.1f} s, state {state}"
+                                + (f", last error: {error}" if error else "") + ")")
             elif now - managed.child.started_at > spec.heartbeat_timeout_s:
                 managed.note = "no heartbeat"
                 self._finish(EXIT_FAILURE,

@@ -49,7 +49,7 @@ def main():
             return args.exit_code
         if not args.silent:
             sample = {"tick": tick, "stamp_ns": time.time_ns(), "service_name": args.name,
-                      "lifecycle_state": 3, "pid": os.getpid()}
+                      "lifecycle_state": 2, "pid": os.getpid()}
             result = probe.publish(build_dir, args.domain, args.robot, "diagnostics", sample)
             if result.returncode != 0:
                 print(f"publish failed: {result.stderr.strip()}", file=sys.stderr, flush=True)
