@@ -13,6 +13,9 @@ ab/ad rotor -> trunk, hip rotor -> ab/ad link, knee rotor -> thigh. Their reflec
 (gear ratio^2 * spin inertia) cannot be written in URDF; the model library can add it as joint
 armature (RobotModelOptions::rotor_armature).
 
+MIT's thigh inertia violates the triangle inequality; izz of the thigh is raised minimally
+(repair_triangle_inequality) so that physics engines accept it.
+
 Usage: /usr/bin/python3 common/model/tools/make_mini_cheetah_urdf.py > configs/robot/mini_cheetah.urdf
 """
 import numpy as np
@@ -64,6 +67,27 @@ def lump(bodies):
     return m, c, inertia
 
 
+def repair_triangle_inequality(body, margin=1e-6):
+    """MIT's thigh CAD inertia is not physical: its principal moments (about 1791, 2295 and 408
+    1e-6 kg m^2) violate I1 + I2 >= I3, which Simbody and any physical body require. Raise izz
+    (the moment about the thigh's long axis, the least certain CAD value) by the smallest amount
+    that restores the inequality with `margin` [kg m^2] to spare. Returns (body, added izz)."""
+    m, c, inertia = body
+
+    def slack(extra):
+        ev = np.linalg.eigvalsh(inertia + np.diag([0.0, 0.0, extra]))
+        return ev[0] + ev[1] - ev[2] - margin
+
+    if slack(0.0) >= 0.0:
+        return body, 0.0
+    lo, hi = 0.0, inertia[2, 2]
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if slack(mid) >= 0.0 else (mid, hi)
+    extra = float(f"{hi:.3g}") if slack(float(f"{hi:.3g}")) >= 0.0 else hi
+    return (m, c, inertia + np.diag([0.0, 0.0, extra])), extra
+
+
 def fmt(v):
     return " ".join(f"{x:.10g}" for x in v)
 
@@ -106,7 +130,8 @@ def main():
     for name, sx, sy in LEGS:
         side = (lambda b: b) if sy > 0 else mirror
         abad = lump([side(ABAD_L), (ROTOR_MASS, np.array([0.0, sy * HIP_ROTOR_Y, 0.0]), ROTOR_SPIN_Y)])
-        thigh = lump([side(THIGH_L), (ROTOR_MASS, np.zeros(3), ROTOR_SPIN_Y)])
+        thigh, _ = repair_triangle_inequality(
+            lump([side(THIGH_L), (ROTOR_MASS, np.zeros(3), ROTOR_SPIN_Y)]))
         out += [f'  <link name="{name}_abad">\n', inertial(abad), '  </link>\n',
                 f'  <link name="{name}_thigh">\n', inertial(thigh), '  </link>\n',
                 f'  <link name="{name}_shank">\n', inertial(SHANK), '  </link>\n',
