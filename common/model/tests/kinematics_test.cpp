@@ -1,0 +1,187 @@
+// Leg and floating-base kinematics: closed form vs the general chain, IK round trip, foot
+// positions/Jacobians/Jdot*v vs central differences (100 seeded random states each).
+
+#include <gtest/gtest.h>
+
+#include "common/model/dynamics.hpp"
+#include "common/model/leg_kinematics.hpp"
+#include "common/model/tests/model_test_support.hpp"
+
+namespace tvmpc::model::test {
+namespace {
+
+constexpr int kSamples = 100;
+
+class KinematicsTest : public ::testing::Test {
+ protected:
+  const RobotModel model_ = LoadRobotModel(UrdfPath());
+  RobotData data_{model_};
+};
+
+TEST_F(KinematicsTest, ClosedFormMatchesGeneralChain) {
+  RandomState rs(11);
+  double worst_p = 0.0, worst_J = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Eigen::Vector3d q = M_PI * Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), rs.uniform(rs.rng));
+      Eigen::Vector3d p_cf, p_gen;
+      Eigen::Matrix3d J_cf, J_gen;
+      ClosedFormFootJacobianHip(model_.legs[leg].geometry, q, &p_cf, &J_cf);
+      ASSERT_EQ(LegKinematicsHip(model_, leg, q, &p_gen, &J_gen), ModelStatus::kOk);
+      worst_p = std::max(worst_p, (p_cf - p_gen).cwiseAbs().maxCoeff());
+      worst_J = std::max(worst_J, (J_cf - J_gen).cwiseAbs().maxCoeff());
+      EXPECT_LT((ClosedFormFootPositionHip(model_.legs[leg].geometry, q) - p_cf).norm(), 1e-15);
+    }
+  }
+  EXPECT_LT(worst_p, 1e-14);
+  EXPECT_LT(worst_J, 1e-14);
+}
+
+TEST_F(KinematicsTest, StandPoseFootUnderHip) {
+  // Stand pose (0, -0.8, 1.6): thigh and shank nearly equal, foot ~0.28 m below the hip,
+  // knee behind the hip (MIT's joint convention).
+  Eigen::Vector3d p;
+  ASSERT_EQ(LegKinematicsHip(model_, 1, Eigen::Vector3d(0, -0.8, 1.6), &p, nullptr), ModelStatus::kOk);
+  EXPECT_NEAR(p.x(), (0.195 - 0.209) * std::sin(0.8), 1e-12);
+  EXPECT_NEAR(p.y(), 0.066, 1e-12);
+  EXPECT_NEAR(p.z(), -(0.195 + 0.209) * std::cos(0.8), 1e-12);
+  Eigen::Vector3d p_B;
+  ASSERT_EQ(LegKinematicsBody(model_, 2, Eigen::Vector3d(0, -0.8, 1.6), &p_B, nullptr), ModelStatus::kOk);
+  EXPECT_NEAR(p_B.x(), -0.19 + p.x(), 1e-12);
+  EXPECT_NEAR(p_B.y(), -0.049 - 0.066, 1e-12);
+  EXPECT_EQ(LegKinematicsHip(model_, 4, Eigen::Vector3d::Zero(), &p, nullptr), ModelStatus::kBadIndex);
+}
+
+TEST_F(KinematicsTest, LegJacobianMatchesCentralDifferences) {
+  RandomState rs(12);
+  const double h = 1e-6;
+  for (int i = 0; i < kSamples; ++i) {
+    const int leg = i % kNumLegs;
+    const Eigen::Vector3d q = M_PI * Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), rs.uniform(rs.rng));
+    Eigen::Matrix3d J;
+    ASSERT_EQ(LegKinematicsBody(model_, leg, q, nullptr, &J), ModelStatus::kOk);
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d qp = q, qm = q, pp, pm;
+      qp(k) += h;
+      qm(k) -= h;
+      LegKinematicsBody(model_, leg, qp, &pp, nullptr);
+      LegKinematicsBody(model_, leg, qm, &pm, nullptr);
+      EXPECT_LT(((pp - pm) / (2 * h) - J.col(k)).cwiseAbs().maxCoeff(), 1e-9);
+    }
+  }
+}
+
+TEST_F(KinematicsTest, InverseKinematicsRoundTrip) {
+  RandomState rs(13);
+  double worst_q = 0.0, worst_p = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const int leg = i % kNumLegs;
+    const LegGeometry& g = model_.legs[leg].geometry;
+    // MIT's branch: knee in (0, pi), foot below the ab/ad axis (|q1| < pi/2, q2 moderate).
+    const Eigen::Vector3d q(0.8 * rs.uniform(rs.rng), -0.8 + 0.7 * rs.uniform(rs.rng),
+                            1.4 + 1.2 * rs.uniform(rs.rng));
+    const Eigen::Vector3d p = ClosedFormFootPositionHip(g, q);
+    Eigen::Vector3d q_ik;
+    ASSERT_EQ(ClosedFormLegIk(g, p, &q_ik), IkStatus::kOk) << q.transpose();
+    worst_q = std::max(worst_q, (q_ik - q).cwiseAbs().maxCoeff());
+    worst_p = std::max(worst_p, (ClosedFormFootPositionHip(g, q_ik) - p).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_q, 1e-10);
+  EXPECT_LT(worst_p, 1e-12);
+}
+
+TEST_F(KinematicsTest, InverseKinematicsReportsOutOfReach) {
+  const LegGeometry& g = model_.legs[0].geometry;
+  Eigen::Vector3d q;
+  EXPECT_EQ(ClosedFormLegIk(g, Eigen::Vector3d(0.0, -0.066, -0.5), &q), IkStatus::kOutOfReach);
+  // Nearest solution: fully stretched leg pointing at the target.
+  EXPECT_NEAR(q(2), 0.0, 1e-9);
+  EXPECT_NEAR(ClosedFormFootPositionHip(g, q).z(), -(0.209 + 0.195), 1e-9);
+  LegGeometry bent = g;
+  bent.closed_form_exact = false;
+  EXPECT_EQ(ClosedFormLegIk(bent, Eigen::Vector3d(0, 0, -0.3), &q), IkStatus::kNoClosedForm);
+}
+
+TEST_F(KinematicsTest, WorldFootPositionsAgreeWithLegKinematics) {
+  RandomState rs(14);
+  for (int i = 0; i < kSamples; ++i) {
+    const ConfigVector q = rs.Config();
+    ASSERT_EQ(ForwardKinematics(model_, data_, q), ModelStatus::kOk);
+    Eigen::Matrix3d R;
+    ASSERT_TRUE(BaseRotation(q, &R));
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Eigen::Vector3d p_B;
+      LegKinematicsBody(model_, leg, q.segment<3>(kQJoints + 3 * leg), &p_B, nullptr);
+      EXPECT_LT((data_.p_W_foot[leg] - (q.head<3>() + R * p_B)).norm(), 1e-14);
+    }
+  }
+}
+
+TEST_F(KinematicsTest, FootJacobiansMatchCentralDifferences) {
+  RandomState rs(15);
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const ConfigVector q = rs.Config();
+    const VelocityVector v = rs.Velocity();
+    ASSERT_EQ(ComputeFootJacobians(model_, data_, q, v), ModelStatus::kOk);
+    const auto J = data_.J_W_foot;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      EXPECT_LT((J[leg] * v - data_.v_W_foot[leg]).norm(), 1e-12);
+    }
+    RobotData plus(model_), minus(model_);
+    for (int k = 0; k < kNv; ++k) {
+      ForwardKinematics(model_, plus, Perturb(q, k, h));
+      ForwardKinematics(model_, minus, Perturb(q, k, -h));
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const Eigen::Vector3d fd = (plus.p_W_foot[leg] - minus.p_W_foot[leg]) / (2 * h);
+        worst = std::max(worst, (fd - J[leg].col(k)).cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-8);
+}
+
+TEST_F(KinematicsTest, JdotVMatchesFiniteDifferences) {
+  // Along q(t) = q (+) v t with constant v: d/dt (J v) = Jdot v.
+  RandomState rs(16);
+  const double h = 1e-5;
+  double worst = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const ConfigVector q = rs.Config();
+    const VelocityVector v = rs.Velocity();
+    ASSERT_EQ(ComputeFootJacobians(model_, data_, q, v), ModelStatus::kOk);
+    ConfigVector qp, qm;
+    IntegrateConfiguration(q, v, h, qp);
+    IntegrateConfiguration(q, v, -h, qm);
+    RobotData plus(model_), minus(model_);
+    ForwardKinematics(model_, plus, qp, v);
+    ForwardKinematics(model_, minus, qm, v);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Eigen::Vector3d fd = (plus.v_W_foot[leg] - minus.v_W_foot[leg]) / (2 * h);
+      worst = std::max(worst, RelativeError(fd, data_.Jdot_v_W_foot[leg]));
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST_F(KinematicsTest, IntegrationMatchesClosedFormRotation) {
+  ConfigVector q = NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
+  VelocityVector v = VelocityVector::Zero();
+  v(kVBaseLinear) = 0.5;
+  v(kVBaseAngular + 2) = 2.0;  // yaw rate
+  ConfigVector out;
+  ASSERT_EQ(IntegrateConfiguration(q, v, 0.25, out), ModelStatus::kOk);
+  EXPECT_NEAR(out(0), 0.125, 1e-15);
+  EXPECT_NEAR(out(kQBaseQuaternion), std::cos(0.25), 1e-15);
+  EXPECT_NEAR(out(kQBaseQuaternion + 3), std::sin(0.25), 1e-15);
+  Eigen::VectorXd short_q(5);
+  EXPECT_EQ(IntegrateConfiguration(short_q, v, 0.1, out), ModelStatus::kWrongSize);
+  q(kQBaseQuaternion) = 5.0;
+  EXPECT_EQ(IntegrateConfiguration(q, v, 0.1, out), ModelStatus::kBadQuaternion);
+  EXPECT_EQ(ForwardKinematics(model_, data_, q), ModelStatus::kBadQuaternion);
+  EXPECT_EQ(ForwardKinematics(model_, data_, short_q), ModelStatus::kWrongSize);
+}
+
+}  // namespace
+}  // namespace tvmpc::model::test
