@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """A stand-in tvmpc service for launcher tests: takes the common service options, publishes a
-Diagnostics_ heartbeat every 0.5 s through `tvmpc_probe --publish diagnostics`, and misbehaves
-on request (never heartbeats, exits after a while, ignores SIGTERM, forks a helper that must be
-torn down with it). Prints 'fake <name> pid <pid> helper <pid>' at start so tests can find the
-processes."""
+real Diagnostics_ heartbeat at 2 Hz on rt/<robot>/diagnostics (through a child
+`tvmpc_probe --publish diagnostics --repeat ... --rate 2`, carrying this process's pid), and
+misbehaves on request (never heartbeats, exits after a while, ignores SIGTERM, forks a helper
+that must be torn down with it). Prints 'fake <name> pid <pid> helper <pid>' at start so tests
+can find the processes."""
 
 import argparse
+import json
 import os
 import signal
 import subprocess
