@@ -1,6 +1,6 @@
 # Hardware bridge (services/hw_bridge, tvmpc_hw_bridge): the real Mini Cheetah behind low_state/low_cmd.
-# Every key is described in docs/hardware.md. Units are in the key names.
-robot_name: mc
+# Every key is described in docs/hardware.md. Units are in the key names. The robot name (topic prefix)
+# comes from --robot, as for every service.
 rate_hz: 500.0              # one SPIne exchange and one LowState_ per tick
 dry_run: false              # true (or --dry-run): read sensors, never enable the motors
 shutdown_damping_s: 0.5     # on SIGINT/SIGTERM: damp this long, then motors off and exit

@@ -26,8 +26,6 @@ void CheckSigns(const config::Node& node, const std::string& key, const std::arr
 HwBridgeConfig LoadHwBridgeConfig(const std::string& path) {
   HwBridgeConfig cfg;
   const config::Node root = config::Node::LoadFile(path);
-  cfg.robot_name = root.Get<std::string>("robot_name");
-  root.Check(!cfg.robot_name.empty(), "robot_name", "a non-empty robot name");
   cfg.rate_hz = root.Get<double>("rate_hz");
   root.Check(cfg.rate_hz >= 50.0 && cfg.rate_hz <= 2000.0, "rate_hz", "a rate in [50, 2000] Hz");
   cfg.dry_run = root.Get<bool>("dry_run");

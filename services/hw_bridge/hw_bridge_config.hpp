@@ -23,7 +23,6 @@ struct SpineConfig {
 };
 
 struct HwBridgeConfig {
-  std::string robot_name = "mc";   // topics rt/<robot_name>/...
   double rate_hz = 500.0;          // control tick rate (one SPIne exchange and one LowState_ per tick)
   bool dry_run = false;            // read sensors, never enable the motors (also --dry-run)
   double shutdown_damping_s = 0.5; // on SIGINT/SIGTERM: damp this long, then motors off and exit

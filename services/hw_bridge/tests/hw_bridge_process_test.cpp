@@ -1,0 +1,351 @@
+// Multi-process test: the real tvmpc_hw_bridge binary on EMULATED devices (tvmpc_hw_emulator: SPIne boards
+// on AF_UNIX sockets, MIP IMU on a pty), driven over DDS on a private domain with the loopback profile.
+// The emulator's frame record (every command transfer the "hardware" received) proves what was written.
+// Every process started here is stopped by RAII, also when an assertion fails.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/dds/dds.hpp"
+#include "services/hw_bridge/joint_conventions.hpp"
+#include "services/hw_bridge/spine_frames.hpp"
+
+namespace tvmpc::hw {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A child process killed (SIGTERM, then SIGKILL after 3 s) and reaped when this object dies.
+class Child {
+ public:
+  explicit Child(std::vector<std::string> argv, const std::string& log_path) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      std::freopen(log_path.c_str(), "w", stderr);
+      std::vector<char*> args;
+      for (auto& a : argv) args.push_back(a.data());
+      args.push_back(nullptr);
+      ::execv(args[0], args.data());
+      std::_Exit(127);
+    }
+  }
+  ~Child() {
+    if (pid_ > 0 && !exited_) {
+      ::kill(pid_, SIGTERM);
+      if (WaitExit(3.0) < -1) {
+        ::kill(pid_, SIGKILL);
+        WaitExit(3.0);
+      }
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  void Signal(int sig) const { ::kill(pid_, sig); }
+  // Exit status, or -2 if still running after timeout_s (-1 for death by signal).
+  int WaitExit(double timeout_s) {
+    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
+    while (Clock::now() < end) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return -2;
+  }
+  bool running() {
+    int status = 0;
+    if (exited_) return false;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) exited_ = true;
+    return !exited_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool exited_ = false;
+};
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+struct Record {
+  int board;
+  SpineCommand command;
+  bool checksum_ok;
+};
+
+std::vector<Record> ReadRecords(const std::string& path) {
+  const std::string bytes = ReadFile(path);
+  std::vector<Record> out;
+  const std::size_t size = 1 + kSpineTransferBytes;
+  for (std::size_t pos = 0; pos + size <= bytes.size(); pos += size) {
+    Record r{};
+    r.board = bytes[pos];
+    r.checksum_ok = UnpackSpineCommand(reinterpret_cast<const uint8_t*>(bytes.data() + pos + 1), &r.command);
+    out.push_back(r);
+  }
+  return out;
+}
+
+bool MotorsOn(const SpineCommand& c) { return c.flags[0] != 0 || c.flags[1] != 0; }
+bool AnyTorque(const SpineCommand& c) {
+  const float* fields[] = {c.kp_abad, c.kp_hip, c.kp_knee, c.kd_abad, c.kd_hip, c.kd_knee,
+                           c.tau_abad_ff, c.tau_hip_ff, c.tau_knee_ff};
+  for (const float* f : fields) {
+    if (f[0] != 0.0F || f[1] != 0.0F) return true;
+  }
+  return false;
+}
+
+msg::LowCmd StandCommand(uint64_t tick) {
+  msg::LowCmd cmd{};
+  cmd.tick = tick;
+  for (int i = 0; i < 12; ++i) {
+    cmd.motors[i].mode = 1;
+    cmd.motors[i].q = (i % 3 == 0) ? 0.0 : (i % 3 == 1 ? -0.8 : 1.6);
+    cmd.motors[i].kp = 30.0;
+    cmd.motors[i].kd = 1.0;
+  }
+  msg::SetChecksum(&cmd);
+  return cmd;
+}
+
+// Emulator + bridge + this process's DDS endpoints, all in a fresh temp dir and DDS domain.
+class Rig {
+ public:
+  Rig(const std::string& name, int domain_offset, bool dry_run) {
+    dir_ = std::string("/tmp/tvmpc_hw_") + name + "_" + std::to_string(::getpid());
+    std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
+    const std::string src = TVMPC_SOURCE_DIR;
+    const std::string cfg = ReadFile(src + "/configs/hw_bridge.yaml");
+    std::string text = cfg;
+    auto replace = [&text](const std::string& from, const std::string& to) {
+      const auto at = text.find(from);
+      if (at == std::string::npos) throw std::runtime_error("config template lacks '" + from + "'");
+      text.replace(at, from.size(), to);
+    };
+    replace("transport: spidev", "transport: emulator-socket");
+    replace("[/dev/spidev0.0, /dev/spidev0.1]", "[" + dir_ + "/spine0.sock, " + dir_ + "/spine1.sock]");
+    replace("device: /dev/ttyACM0", "device: " + dir_ + "/imu");
+    replace("cmd_timeout_s: 0.02", "cmd_timeout_s: 0.05");
+    replace("enable_ramp_s: 1.0", "enable_ramp_s: 0.2");
+    config_ = dir_ + "/hw_bridge.yaml";
+    std::ofstream(config_) << text;
+    record_ = dir_ + "/frames.bin";
+    domain_ = static_cast<uint32_t>(1 + (::getpid() * 7 + domain_offset) % 229);
+    ::setenv("CYCLONEDDS_URI", ("file://" + src + "/configs/dds/loopback.xml").c_str(), 1);
+
+    const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/";
+    emulator_ = std::make_unique<Child>(
+        std::vector<std::string>{bin + "tvmpc_hw_emulator", "--config", config_, "--record", record_, "--ready-file",
+                                 dir_ + "/ready", "--imu-garbage-bytes", "7"},
+        dir_ + "/emulator.log");
+    const auto end = Clock::now() + std::chrono::seconds(10);
+    while (::access((dir_ + "/ready").c_str(), F_OK) != 0 && Clock::now() < end) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::vector<std::string> args{bin + "tvmpc_hw_bridge", "--config", config_, "--domain", std::to_string(domain_)};
+    if (dry_run) args.push_back("--dry-run");
+    bridge_ = std::make_unique<Child>(args, dir_ + "/bridge.log");
+
+    participant_ = std::make_unique<dds::Participant>(domain_);
+    state_topic_ = std::make_unique<dds::Topic<msg::LowState>>(*participant_, msg::TopicName("mc", msg::topic::kLowState));
+    cmd_topic_ = std::make_unique<dds::Topic<msg::LowCmd>>(*participant_, msg::TopicName("mc", msg::topic::kLowCmd));
+    estop_topic_ = std::make_unique<dds::Topic<msg::Estop>>(*participant_, msg::TopicName("mc", msg::topic::kEstop));
+    state_reader_ = std::make_unique<dds::Reader<msg::LowState>>(*participant_, *state_topic_,
+                                                                 dds::TopicQos(msg::topic::kLowState, false, false), 64);
+    cmd_writer_ = std::make_unique<dds::Writer<msg::LowCmd>>(*participant_, *cmd_topic_,
+                                                             dds::TopicQos(msg::topic::kLowCmd, false, true));
+    estop_writer_ = std::make_unique<dds::Writer<msg::Estop>>(*participant_, *estop_topic_,
+                                                              dds::TopicQos(msg::topic::kEstop, false, true));
+  }
+  ~Rig() {
+    StopCommands();
+    bridge_.reset();
+    emulator_.reset();
+    if (!::testing::Test::HasFailure()) std::system(("rm -rf " + dir_).c_str());
+  }
+
+  // Publish `make(tick)` every 2 ms from a thread until StopCommands().
+  template <class F>
+  void StartCommands(F make) {
+    StopCommands();
+    run_commands_ = true;
+    command_thread_ = std::thread([this, make] {
+      uint64_t tick = 0;
+      while (run_commands_) {
+        cmd_writer_->Write(make(tick++));
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+    });
+  }
+  void StopCommands() {
+    run_commands_ = false;
+    if (command_thread_.joinable()) command_thread_.join();
+  }
+  void SendEstop(bool engaged, const char* reason) {
+    msg::Estop e{};
+    e.engaged = engaged ? 1 : 0;
+    msg::CopyBounded(reason, e.reason);
+    estop_writer_->Write(e);
+  }
+  // Newest LowState_ after waiting `seconds`.
+  bool LatestState(double seconds, msg::LowState* out) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    bool got = false;
+    while (Clock::now() < end) {
+      got = state_reader_->TakeLatest(out) || got;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return got;
+  }
+  bool WaitForBridge(double seconds) {
+    return state_reader_->WaitForWriters(1, static_cast<int64_t>(seconds * 1e9)) &&
+           cmd_writer_->WaitForReaders(1, static_cast<int64_t>(seconds * 1e9)) &&
+           estop_writer_->WaitForReaders(1, static_cast<int64_t>(seconds * 1e9));
+  }
+  Child& bridge() { return *bridge_; }
+  Child& emulator() { return *emulator_; }
+  const std::string& record() const { return record_; }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_, config_, record_;
+  uint32_t domain_ = 0;
+  std::unique_ptr<Child> emulator_, bridge_;
+  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<dds::Topic<msg::LowState>> state_topic_;
+  std::unique_ptr<dds::Topic<msg::LowCmd>> cmd_topic_;
+  std::unique_ptr<dds::Topic<msg::Estop>> estop_topic_;
+  std::unique_ptr<dds::Reader<msg::LowState>> state_reader_;
+  std::unique_ptr<dds::Writer<msg::LowCmd>> cmd_writer_;
+  std::unique_ptr<dds::Writer<msg::Estop>> estop_writer_;
+  std::atomic<bool> run_commands_{false};
+  std::thread command_thread_;
+};
+
+TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
+  Rig rig("main", 0, false);
+  ASSERT_TRUE(rig.WaitForBridge(20.0)) << "bridge not discovered; see " << rig.dir() << "/bridge.log";
+
+  // 1. LowState_ from the emulated hardware: folded pose through the real conventions, level IMU.
+  msg::LowState s{};
+  ASSERT_TRUE(rig.LatestState(0.1, &s));
+  const uint64_t first_tick = s.tick;
+  const auto first_time = Clock::now();
+  ASSERT_TRUE(rig.LatestState(1.0, &s));
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - first_time).count();
+  // Functional check of the tick rate (500 Hz configured), loose because the machine is shared.
+  EXPECT_GT(static_cast<double>(s.tick - first_tick) / elapsed_s, 300.0);
+  EXPECT_LT(static_cast<double>(s.tick - first_tick) / elapsed_s, 600.0);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR(s.motors[3 * leg + 0].q, 0.0, 1e-3);
+    EXPECT_NEAR(s.motors[3 * leg + 1].q, -1.4, 1e-3);
+    EXPECT_NEAR(s.motors[3 * leg + 2].q, 2.7, 1e-3);
+  }
+  EXPECT_NEAR(s.imu.quaternion[0], 1.0, 1e-5);
+  EXPECT_NEAR(s.imu.accelerometer[2], 9.80665, 1e-4);
+  EXPECT_EQ(s.status_flags & msg::kLowStateImuFault, 0U) << "IMU packets with garbage must still parse";
+  EXPECT_EQ(s.status_flags & msg::kLowStateSimulated, 0U);
+
+  // 2. Valid commands without an enable: motors stay off.
+  rig.StartCommands(StandCommand);
+  ASSERT_TRUE(rig.LatestState(0.3, &s));
+  EXPECT_NEAR(s.motors[2].q, 2.7, 1e-3);
+
+  // 3. Explicit enable: ramp, then the joints follow the stand command.
+  rig.SendEstop(false, "enable");
+  ASSERT_TRUE(rig.LatestState(1.5, &s));
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR(s.motors[3 * leg + 1].q, -0.8, 0.05) << "leg " << leg;
+    EXPECT_NEAR(s.motors[3 * leg + 2].q, 1.6, 0.05) << "leg " << leg;
+  }
+  EXPECT_EQ(s.status_flags & (msg::kLowStateCmdTimeout | msg::kLowStateEstop), 0U);
+
+  // 4. Command publisher stops: watchdog -> damping (flag), still damping after commands resume.
+  rig.StopCommands();
+  ASSERT_TRUE(rig.LatestState(0.3, &s));
+  EXPECT_NE(s.status_flags & msg::kLowStateCmdTimeout, 0U);
+
+  // 5. A corrupted command (bad checksum, marker gain 77) is rejected and never written.
+  rig.SendEstop(false, "enable");  // refused: no fresh command
+  ASSERT_TRUE(rig.LatestState(0.1, &s));
+  EXPECT_NE(s.status_flags & msg::kLowStateCmdTimeout, 0U);
+  rig.StartCommands([](uint64_t tick) {
+    msg::LowCmd c = StandCommand(tick);
+    if (tick == 200) {  // >= 0.4 s after the start: after the re-enable below
+      c.motors[4].kp = 77.0;  // changed after the checksum was set
+    }
+    return c;
+  });
+  ASSERT_TRUE(rig.LatestState(0.2, &s));
+  EXPECT_NE(s.status_flags & msg::kLowStateCmdTimeout, 0U) << "latched until re-enable";
+  rig.SendEstop(false, "enable");
+  ASSERT_TRUE(rig.LatestState(0.1, &s));
+  EXPECT_EQ(s.status_flags & msg::kLowStateCmdTimeout, 0U) << "re-enabled with fresh commands";
+  ASSERT_TRUE(rig.LatestState(0.6, &s));
+  EXPECT_NE(s.status_flags & msg::kLowStateCmdBadChecksum, 0U);
+
+  // 6. SIGINT: the bridge damps, turns the motors off and exits 0.
+  rig.bridge().Signal(SIGINT);
+  EXPECT_EQ(rig.bridge().WaitExit(5.0), 0);
+  rig.StopCommands();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+
+  const std::vector<Record> records = ReadRecords(rig.record());
+  ASSERT_GT(records.size(), 1000U);
+  int on = 0;
+  for (const Record& r : records) {
+    ASSERT_TRUE(r.checksum_ok);
+    const float* kp_hip = r.command.kp_hip;
+    EXPECT_NE(kp_hip[1], 77.0F);  // FL hip marker never reached board 0
+    on += MotorsOn(r.command) ? 1 : 0;
+  }
+  EXPECT_GT(on, 500);
+  for (int b = 0; b < 2; ++b) {  // the last frame each board received is motors off
+    for (auto it = records.rbegin(); it != records.rend(); ++it) {
+      if (it->board != b) continue;
+      EXPECT_FALSE(MotorsOn(it->command)) << "board " << b;
+      EXPECT_FALSE(AnyTorque(it->command)) << "board " << b;
+      break;
+    }
+  }
+}
+
+TEST(HwBridgeProcess, DryRunNeverEnablesTheMotors) {
+  Rig rig("dry", 101, true);
+  ASSERT_TRUE(rig.WaitForBridge(20.0)) << "bridge not discovered; see " << rig.dir() << "/bridge.log";
+  rig.StartCommands(StandCommand);
+  msg::LowState s{};
+  ASSERT_TRUE(rig.LatestState(0.2, &s));
+  rig.SendEstop(false, "enable");
+  ASSERT_TRUE(rig.LatestState(0.8, &s));
+  EXPECT_NEAR(s.motors[2].q, 2.7, 1e-3);  // nothing moved
+  rig.bridge().Signal(SIGINT);
+  EXPECT_EQ(rig.bridge().WaitExit(5.0), 0);
+  const std::vector<Record> records = ReadRecords(rig.record());
+  ASSERT_GT(records.size(), 200U);
+  for (const Record& r : records) {
+    ASSERT_TRUE(r.checksum_ok);
+    ASSERT_FALSE(MotorsOn(r.command));
+    ASSERT_FALSE(AnyTorque(r.command));
+  }
+}
+
+}  // namespace
+}  // namespace tvmpc::hw
