@@ -42,4 +42,11 @@ ModelStatus ComputeFootJacobians(const RobotModel& model, RobotData& data, const
 ModelStatus ComputeDynamics(const RobotModel& model, RobotData& data, const VectorRef& q,
                             const VectorRef& v);
 
+// Ground contact point of a foot on a surface with unit normal n_W: the foot point is the
+// sphere centre, so the contact is one radius along -n_W (flat ground: foot_radius_m below).
+inline Eigen::Vector3d ContactPointWorld(const RobotModel& model, const Eigen::Vector3d& p_W_foot,
+                                         const Eigen::Vector3d& n_W = Eigen::Vector3d::UnitZ()) {
+  return p_W_foot - model.foot_radius_m * n_W;
+}
+
 }  // namespace tvmpc::model

@@ -3,8 +3,8 @@
 // Usage: model_bench [urdf_path]. Prints one line per figure; target: full set < 30 us.
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -16,15 +16,21 @@
 namespace tvmpc::model {
 namespace {
 
-// Median over `batches` of the mean time of `calls` calls [us].
+// This thread's CPU time [us]: robust against the other processes sharing the cores.
+double ThreadCpuMicroseconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
+// Median over `batches` of the mean thread-CPU time of `calls` calls [us].
 template <typename F>
 double MedianMicroseconds(F&& f, int calls, int batches = 31) {
   std::vector<double> per_call;
   for (int b = 0; b < batches; ++b) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = ThreadCpuMicroseconds();
     for (int i = 0; i < calls; ++i) f(i);
-    const std::chrono::duration<double, std::micro> elapsed = std::chrono::steady_clock::now() - start;
-    per_call.push_back(elapsed.count() / calls);
+    per_call.push_back((ThreadCpuMicroseconds() - start) / calls);
   }
   std::nth_element(per_call.begin(), per_call.begin() + batches / 2, per_call.end());
   return per_call[batches / 2];
@@ -44,7 +50,7 @@ int Run(const std::string& urdf) {
   double sink = 0.0;
   const auto report = [](const char* what, double us) { std::printf("%-58s %9.3f us\n", what, us); };
 
-  std::printf("model_bench: %s (median of 31 batches)\n", urdf.c_str());
+  std::printf("model_bench: %s (thread CPU time per call, median of 31 batches)\n", urdf.c_str());
   report("full dynamics set: ComputeDynamics (M, h, g, 4 J, Jdot v, CoM)",
          MedianMicroseconds([&](int i) {
            ComputeDynamics(model, data, q[i % kStates], v[i % kStates]);

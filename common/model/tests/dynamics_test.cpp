@@ -136,6 +136,18 @@ TEST_F(DynamicsTest, CenterOfMassVelocityMatchesFiniteDifference) {
   }
 }
 
+TEST_F(DynamicsTest, StandingPoseContactPointsOnGround) {
+  // Stand pose with the trunk at the height that puts the sphere bottoms on z = 0.
+  const Eigen::Vector3d q_leg(0, -0.8, 1.6);
+  const double height = (0.209 + 0.195) * std::cos(0.8) + model_.foot_radius_m;
+  const ConfigVector q = NeutralConfiguration(Eigen::Vector3d(0, 0, height), q_leg);
+  ASSERT_EQ(ForwardKinematics(model_, data_, q), ModelStatus::kOk);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_NEAR(ContactPointWorld(model_, data_.p_W_foot[leg]).z(), 0.0, 1e-12);
+    EXPECT_NEAR(data_.p_W_foot[leg].z(), 0.02, 1e-12);
+  }
+}
+
 TEST_F(DynamicsTest, RejectsWrongSizes) {
   const ConfigVector q = NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
   const Eigen::VectorXd short_v = Eigen::VectorXd::Zero(12);
