@@ -44,20 +44,11 @@ enum class RowKind : int {
 
 bool HasBound(double b) { return std::abs(b) < kInfinity; }
 
-bool AllFinite(const Eigen::MatrixXd& m) {
-  const double* data = m.data();
-  const Eigen::Index size = m.size();
-  for (Eigen::Index k = 0; k < size; ++k) {
-    if (!std::isfinite(data[k])) return false;
-  }
-  return true;
-}
+bool AnyNaN(const Eigen::VectorXd& v) { return v.hasNaN(); }
 
-bool AnyNaN(const Eigen::VectorXd& v) {
-  for (Eigen::Index k = 0; k < v.size(); ++k) {
-    if (std::isnan(v(k))) return true;
-  }
-  return false;
+// Branch-free finiteness test: x·0 is 0 for finite x and NaN for ±inf or NaN.
+bool AllFinite(const Eigen::MatrixXd& m) {
+  return m.size() == 0 || std::isfinite((m.array() * 0.0).sum());
 }
 
 }  // namespace
@@ -196,11 +187,9 @@ bool Solver::Impl::Validate(const Problem& p, const WarmStart* warm) const {
     if (p.lbA(i) > p.ubA(i) || p.lbA(i) >= kInfinity || p.ubA(i) <= -kInfinity) return false;
   }
   // Symmetry of H, relative to its largest entry.
-  const double scale = pn > 0 ? std::max(1.0, p.H.cwiseAbs().maxCoeff()) : 1.0;
-  for (Eigen::Index j = 0; j < pn; ++j) {
-    for (Eigen::Index i = j + 1; i < pn; ++i) {
-      if (std::abs(p.H(i, j) - p.H(j, i)) > 1e-9 * scale) return false;
-    }
+  if (pn > 0) {
+    const double scale = std::max(1.0, p.H.cwiseAbs().maxCoeff());
+    if (((p.H - p.H.transpose()).array().abs() > 1e-9 * scale).any()) return false;
   }
   if (warm != nullptr) {
     const bool empty = warm->bounds_active.size() == 0 && warm->rows_active.size() == 0;
@@ -265,13 +254,23 @@ Status Solver::Impl::Reduce(const Problem& p) {
       }
       continue;
     }
-    for (int i = 0; i < m; ++i) {
+    auto emit = [&](int i) {
       if (col[i] != 0.0) {
         const int slot = i * nr + count(i)++;
         row_col(slot) = a;
         row_val(slot) = col[i];
       }
+    };
+    // A is mostly zeros in MPC problems: skip all-zero chunks of 8 with one branch.
+    int i = 0;
+    for (; i + 8 <= m; i += 8) {
+      const bool any = (col[i] != 0.0) | (col[i + 1] != 0.0) | (col[i + 2] != 0.0) |
+                       (col[i + 3] != 0.0) | (col[i + 4] != 0.0) | (col[i + 5] != 0.0) |
+                       (col[i + 6] != 0.0) | (col[i + 7] != 0.0);
+      if (!any) continue;
+      for (int k = i; k < i + 8; ++k) emit(k);
     }
+    for (; i < m; ++i) emit(i);
   }
   // Compact the slots into consecutive storage.
   int offset = 0;
@@ -478,19 +477,19 @@ void Solver::Impl::SolveOnActiveSet() {
 }
 
 bool Solver::Impl::DropNegativeMultipliers(int* iterations) {
+  // All sides with negative multipliers leave together (last first, so that indices stay valid
+  // and fewer Givens rotations are needed), then x and u are recomputed; repeat until none.
   bool changed = false;
   while (true) {
-    int worst = -1;
-    double worst_u = -settings.dual_tolerance;
-    for (int k = 0; k < q; ++k) {
-      if (act_side(k) != kEquality && u(k) < worst_u) {
-        worst_u = u(k);
-        worst = k;
+    bool dropped = false;
+    for (int k = q - 1; k >= 0; --k) {
+      if (act_side(k) != kEquality && u(k) < -settings.dual_tolerance) {
+        Drop(k);
+        ++*iterations;
+        dropped = true;
       }
     }
-    if (worst < 0) return changed;
-    Drop(worst);
-    ++*iterations;
+    if (!dropped) return changed;
     SolveOnActiveSet();
     changed = true;
   }

@@ -53,7 +53,8 @@ class Solver {
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
 
-  // Cold solve. `result` vectors are resized only if too small (size them once for no allocation).
+  // Cold solve. `result` vectors are resized only if their size differs from the problem's
+  // (size them once to n, m, n for no allocation).
   Status Solve(const Problem& problem, Result* result);
   // Warm solve from a previous active set (e.g. the last MPC tick).
   Status Solve(const Problem& problem, const WarmStart& warm, Result* result);

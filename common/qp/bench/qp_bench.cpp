@@ -1,8 +1,9 @@
 // qp_bench [--repeat K] [--csv] FILE...: timing of the QP solver on JSON problems.
 // For each problem: K cold solves; K warm solves started from the problem's own optimal active
-// set; and an honest sequence of K perturbed problems (g_k = g + 1e-3·‖g‖∞·ξ_k, ξ uniform in
-// [−1, 1], seed 7) each warm-started from the previous solve's active set, timed against cold
-// solves of the same perturbed problems. Prints median/min/p90 wall time per solve. No
+// set; and an honest sequence of K consecutive problems, a random walk of the gradient
+// (g_k,j = g_k−1,j·(1 + 1e-3·ξ_k,j), ξ uniform in [−1, 1], seed 7; H and A unchanged but
+// refactorised every solve, as every solve does), each warm-started from the previous solve's
+// active set, timed against cold solves of the same problems. Prints median/min/p90 wall time per solve. No
 // assertions: figures only.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -100,10 +101,10 @@ int main(int argc, char** argv) {
     // Honest sequence: perturbed gradients, each warm-started from the previous solve.
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    const double g_scale = 1e-3 * (n > 0 ? problem.g.lpNorm<Eigen::Infinity>() : 0.0);
     std::vector<Problem> sequence(static_cast<size_t>(repeat), problem);
-    for (Problem& p : sequence) {
-      for (int j = 0; j < n; ++j) p.g(j) += g_scale * unit(rng);
+    for (size_t k = 1; k < sequence.size(); ++k) {
+      sequence[k].g = sequence[k - 1].g;
+      for (int j = 0; j < n; ++j) sequence[k].g(j) *= 1.0 + 1e-3 * unit(rng);
     }
     std::vector<double> seq_cold, seq_warm;
     double seq_iterations = 0;
