@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/model/dynamics.hpp"
+#include "common/model/leg_kinematics.hpp"
 #include "common/model/robot_model.hpp"
 #include "common/model/tests/model_test_support.hpp"
 
@@ -41,6 +43,9 @@ void ExpectModelError(const std::string& xml, const std::vector<std::string>& fr
     for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
   }
 }
+
+const char kThigh[] = "<link name=\"FL_thigh\">";
+const char kHip[] = "<joint name=\"FL_hip_joint\"";
 
 TEST(RobotModelTest, LoadsMiniCheetahFacts) {
   const RobotModel m = LoadRobotModel(UrdfPath());
@@ -89,6 +94,42 @@ TEST(RobotModelTest, ArmatureOptionFillsJoints) {
   EXPECT_NEAR(m.joints[JointIndex(3, 0)].armature_kgm2, 36 * 63e-6, 1e-15);
 }
 
+TEST(RobotModelTest, RotatedFramesDescribeTheSameRobot) {
+  // FL written MIT-style: thigh and shank frames turned by pi about z at the hip (joint origin
+  // rpy), hip/knee axes +y in those frames, thigh inertial given with its own rpy. Same
+  // physical robot, so kinematics and dynamics must not change; only the closed form is lost.
+  std::string xml = ReadUrdf();
+  xml = Edit(xml, kHip, "<origin xyz=\"0 0.062 0\" rpy=\"0 0 0\"/>",
+             "<origin xyz=\"0 0.062 0\" rpy=\"0 0 3.141592653589793\"/>");
+  xml = Edit(xml, kHip, "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>");
+  xml = Edit(xml, "<joint name=\"FL_knee_joint\"", "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>");
+  xml = Edit(xml, kThigh, "<origin xyz=\"0 -0.01472278665 -0.01840348331\" rpy=\"0 0 0\"/>",
+             "<origin xyz=\"0 0.01472278665 -0.01840348331\" rpy=\"0 0 3.141592653589793\"/>");
+  xml = Edit(xml, "<joint name=\"FL_foot_joint\"", "<origin xyz=\"0 0.004 -0.195\"",
+             "<origin xyz=\"0 -0.004 -0.195\"");
+  const RobotModel turned = LoadRobotModelFromString(xml, "turned.urdf");
+  const RobotModel original = LoadRobotModel(UrdfPath());
+  EXPECT_FALSE(turned.legs[1].geometry.closed_form_exact);
+  EXPECT_TRUE(turned.legs[0].geometry.closed_form_exact);
+  RobotData a(original), b(turned);
+  RandomState rs(41);
+  for (int i = 0; i < 20; ++i) {
+    const ConfigVector q = rs.Config();
+    const VelocityVector v = rs.Velocity();
+    ASSERT_EQ(ComputeDynamics(original, a, q, v), ModelStatus::kOk);
+    ASSERT_EQ(ComputeDynamics(turned, b, q, v), ModelStatus::kOk);
+    EXPECT_LT(RelativeError(b.M, a.M), 1e-12);
+    EXPECT_LT(RelativeError(b.h, a.h), 1e-12);
+    EXPECT_LT(RelativeError(b.J_W_foot[1], a.J_W_foot[1]), 1e-12);
+    EXPECT_LT(RelativeError(b.Jdot_v_W_foot[1], a.Jdot_v_W_foot[1]), 1e-12);
+    EXPECT_LT((b.p_W_foot[1] - a.p_W_foot[1]).norm(), 1e-12);
+    Eigen::Vector3d p_a, p_b;
+    LegKinematicsBody(original, 1, q.segment<3>(kQJoints + 3), &p_a, nullptr);
+    LegKinematicsBody(turned, 1, q.segment<3>(kQJoints + 3), &p_b, nullptr);
+    EXPECT_LT((p_b - p_a).norm(), 1e-12);
+  }
+}
+
 TEST(RobotModelTest, MissingFileNamesPath) {
   try {
     LoadRobotModel("/nonexistent/robot.urdf");
@@ -97,9 +138,6 @@ TEST(RobotModelTest, MissingFileNamesPath) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
   }
 }
-
-const char kThigh[] = "<link name=\"FL_thigh\">";
-const char kHip[] = "<joint name=\"FL_hip_joint\"";
 
 TEST(RobotModelTest, RejectsZeroMass) {
   ExpectModelError(Edit(ReadUrdf(), kThigh, "<mass value=\"0.689\"/>", "<mass value=\"0\"/>"),
