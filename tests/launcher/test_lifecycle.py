@@ -33,13 +33,17 @@ def helper_pids(run):
     return pids
 
 
-class LauncherLifecycle(unittest.TestCase):
+class LauncherTestCase(unittest.TestCase):
     def assert_nothing_survives(self, run, extra=()):
         pids = run.all_pids() + list(extra) + [run.launcher_pid()]
         self.assertTrue(pids)
         survivors = harness.wait_for(lambda: [p for p in pids if harness.alive(p)] == [], 5.0)
         self.assertTrue(survivors, f"processes still alive after teardown: "
                                    f"{[p for p in pids if harness.alive(p)]}")
+
+
+class Startup(LauncherTestCase):
+    """Coming up: heartbeats, order, timeouts, policies, pass-through options."""
 
     def test_heartbeats_of_two_services_are_seen(self):
         with harness.Composition(composition("two_services"), test_id=self.id(),
@@ -58,20 +62,6 @@ class LauncherLifecycle(unittest.TestCase):
             self.assertEqual(run.wait(30), 0)
             self.assertIn("duration of 3 s reached", run.output())
             self.assert_nothing_survives(run, helper_pids(run))
-
-    def test_killed_service_is_reported_and_everything_stops(self):
-        with harness.Composition(composition("stubborn"), test_id=self.id()) as run:
-            self.assertTrue(run.wait_ready(40))
-            helpers = helper_pids(run)
-            self.assertEqual(len(helpers), 1)
-            os.kill(run.pids()["worker"][0], signal.SIGKILL)
-            code = run.wait(30)
-            output = run.output()
-            self.assertIn("process worker killed by signal 9 (SIGKILL); it is required", output)
-            self.assertEqual(code, 1)
-            # 'stubborn' ignores SIGTERM, so the teardown had to escalate.
-            self.assertIn("stubborn ignored SIGTERM", output)
-            self.assert_nothing_survives(run, helpers)
 
     def test_missing_heartbeat_names_the_process(self):
         with harness.Composition(composition("mute"), test_id=self.id()) as run:
@@ -107,6 +97,51 @@ class LauncherLifecycle(unittest.TestCase):
         self.assertEqual(flaky["restarts"], 1)
         self.assertEqual(flaky["exit_codes"], [3, 3])
         self.assertEqual(len(set(flaky["pids"])), 2)
+
+    def test_record_scenario_and_summary_reach_their_processes(self):
+        with tempfile.TemporaryDirectory() as folder:
+            record = os.path.join(folder, "run.log")
+            scenario = os.path.join(folder, "scenario.yaml")
+            summary = os.path.join(folder, "summary.json")
+            with open(scenario, "w", encoding="utf-8") as stream:
+                stream.write("# walk-in-place\n")
+            args = ["--record", record, "--scenario", scenario, "--summary", summary]
+            with harness.Composition(composition("pass_through"), test_id=self.id(),
+                                     args=args) as run:
+                self.assertEqual(run.wait(60), 0)
+                self.assertEqual(sorted(run.pids()), ["commander", "recorder", "sim"])
+                self.assertIn("[commander] scenario # walk-in-place", run.output())
+                self.assert_nothing_survives(run)
+            with open(record, encoding="utf-8") as stream:
+                self.assertEqual(stream.read(), f"recorded by recorder on domain {run.domain}\n")
+            with open(summary, encoding="utf-8") as stream:
+                self.assertEqual(json.load(stream), {"written_by": "commander", "exit_code": 0})
+            # Without --record the recorder is not started, and the launcher writes no summary
+            # of its own because the commander owns --summary.
+            os.remove(summary)
+            with harness.Composition(composition("pass_through"), test_id=self.id(),
+                                     args=["--scenario", scenario]) as run:
+                self.assertEqual(run.wait(60), 0)
+                self.assertEqual(sorted(run.pids()), ["commander", "sim"])
+            self.assertFalse(os.path.exists(summary))
+
+
+class Teardown(LauncherTestCase):
+    """Going down: a killed service, signals to the launcher, a killed launcher."""
+
+    def test_killed_service_is_reported_and_everything_stops(self):
+        with harness.Composition(composition("stubborn"), test_id=self.id()) as run:
+            self.assertTrue(run.wait_ready(40))
+            helpers = helper_pids(run)
+            self.assertEqual(len(helpers), 1)
+            os.kill(run.pids()["worker"][0], signal.SIGKILL)
+            code = run.wait(30)
+            output = run.output()
+            self.assertIn("process worker killed by signal 9 (SIGKILL); it is required", output)
+            self.assertEqual(code, 1)
+            # 'stubborn' ignores SIGTERM, so the teardown had to escalate.
+            self.assertIn("stubborn ignored SIGTERM", output)
+            self.assert_nothing_survives(run, helpers)
 
     def test_ctrl_c_tears_everything_down(self):
         self._signal_teardown(signal.SIGINT, 130)

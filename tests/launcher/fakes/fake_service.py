@@ -31,6 +31,9 @@ def main():
     parser.add_argument("--ignore-sigterm", action="store_true")
     parser.add_argument("--helper", action="store_true",
                         help="fork a long-lived helper process (same process group)")
+    parser.add_argument("--output", help="recorder stand-in: write a line to this file")
+    parser.add_argument("--scenario", help="commander stand-in: print this file's first line")
+    parser.add_argument("--summary", help="commander stand-in: write a JSON summary here on exit")
     args = parser.parse_args()
 
     if args.ignore_sigterm:
@@ -41,22 +44,40 @@ def main():
     print(f"fake {args.name} pid {os.getpid()} helper {helper.pid if helper else 0}", flush=True)
     if args.config:
         print(f"config {args.config}", flush=True)
+    if args.output:
+        with open(args.output, "w", encoding="utf-8") as stream:
+            stream.write(f"recorded by {args.name} on domain {args.domain}\n")
+    if args.scenario:
+        with open(args.scenario, encoding="utf-8") as stream:
+            print(f"scenario {stream.readline().strip()}", flush=True)
 
-    build_dir = os.environ.get("TVMPC_BUILD_DIR", "build")
-    started = time.monotonic()
-    tick = 0
-    while True:
-        if args.exit_after is not None and time.monotonic() - started >= args.exit_after:
-            print(f"fake {args.name} exiting with code {args.exit_code}", flush=True)
-            return args.exit_code
-        if not args.silent:
-            sample = {"tick": tick, "stamp_ns": time.time_ns(), "service_name": args.name,
-                      "lifecycle_state": 2, "pid": os.getpid()}
-            result = probe.publish(build_dir, args.domain, args.robot, "diagnostics", sample)
-            if result.returncode != 0:
-                print(f"publish failed: {result.stderr.strip()}", file=sys.stderr, flush=True)
-        tick += 1
-        time.sleep(0.5)
+    publisher = None
+    if not args.silent:
+        sample = {"service_name": args.name, "lifecycle_state": 2, "pid": os.getpid()}
+        build_dir = os.environ.get("TVMPC_BUILD_DIR", "build")
+        publisher = subprocess.Popen([
+            probe.probe_path(build_dir), "--domain", str(args.domain), "--robot", args.robot,
+            "--publish", "diagnostics", "--json", json.dumps(sample), "--repeat", "1000000",
+            "--rate", "2", "--wait-readers", "0"])
+    try:
+        started = time.monotonic()
+        while args.exit_after is None or time.monotonic() - started < args.exit_after:
+            if publisher is not None and publisher.poll() is not None:
+                # e.g. the group's SIGTERM at teardown: keep running (a --ignore-sigterm
+                # process must still be there for the SIGKILL), just without heartbeats.
+                print(f"heartbeat publisher exited with code {publisher.returncode}",
+                      file=sys.stderr, flush=True)
+                publisher = None
+            time.sleep(0.1)
+        print(f"fake {args.name} exiting with code {args.exit_code}", flush=True)
+        if args.summary:
+            with open(args.summary, "w", encoding="utf-8") as stream:
+                json.dump({"written_by": args.name, "exit_code": args.exit_code}, stream)
+        return args.exit_code
+    finally:
+        if publisher is not None and publisher.poll() is None:
+            publisher.kill()
+            publisher.wait()
 
 
 if __name__ == "__main__":
