@@ -77,11 +77,11 @@ class Session:
 
     composition: a name in deploy/compositions/ or a path. seed (e.g. a test id) seeds the
     domain choice. Output lines of the launcher (both streams, in order) are kept in `lines` and
-    echoed to stderr with `echo_prefix` unless echo=False.
+    echoed to `echo_stream` (default stderr) with `echo_prefix` unless echo=False.
     """
 
     def __init__(self, composition, seed=None, args=(), env=None, build_dir=None, echo=True,
-                 echo_prefix="  | ", stop_timeout=20.0):
+                 echo_prefix="  | ", echo_stream=None, stop_timeout=20.0):
         self.composition = composition
         self.seed = seed or composition
         self.args = list(args)
@@ -89,6 +89,7 @@ class Session:
         self.env = dict(os.environ if env is None else env)
         self.echo = echo
         self.echo_prefix = echo_prefix
+        self.echo_stream = echo_stream
         self.stop_timeout = stop_timeout
         self.lines = []
         self.domain = None
@@ -130,8 +131,9 @@ class Session:
             self.lines.append((kind, text))
             self._condition.notify_all()
         if self.echo:
-            sys.stderr.write(f"{self.echo_prefix}{text}\n")
-            sys.stderr.flush()
+            stream = self.echo_stream or sys.stderr
+            stream.write(f"{self.echo_prefix}{text}\n")
+            stream.flush()
 
     def close(self):
         """Stops probes, then the launcher (SIGTERM, SIGKILL after stop_timeout), then anything
