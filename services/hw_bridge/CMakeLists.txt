@@ -44,11 +44,26 @@ add_executable(tvmpc_hw_bridge main.cpp)
 target_link_libraries(tvmpc_hw_bridge PRIVATE tvmpc_hw_msgs tvmpc_service)
 tvmpc_warnings(tvmpc_hw_bridge)
 
+# Multi-process tests: the real tvmpc_hw_bridge on emulated devices (and tvmpc_sim_bridge for the swap).
+if(TVMPC_BUILD_TESTS)
+  tvmpc_library(tvmpc_hw_process_helpers SOURCES tests/process_helpers.cpp)
+  target_compile_definitions(tvmpc_hw_process_helpers PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 tvmpc_test(hw_bridge_process_test
   SOURCES tests/hw_bridge_process_test.cpp
-  DEPS tvmpc_hw tvmpc_dds
+  DEPS tvmpc_hw tvmpc_dds tvmpc_hw_process_helpers
   LABELS integration
   TIMEOUT 120)
-if(TARGET hw_bridge_process_test)
-  add_dependencies(hw_bridge_process_test tvmpc_hw_bridge tvmpc_hw_emulator)
+tvmpc_test(hw_swap_test
+  SOURCES tests/swap_test.cpp
+  DEPS tvmpc_dds tvmpc_config tvmpc_hw_process_helpers
+  LABELS integration
+  TIMEOUT 120)
+foreach(test_target hw_bridge_process_test hw_swap_test)
+  if(TARGET ${test_target})
+    add_dependencies(${test_target} tvmpc_hw_bridge tvmpc_hw_emulator)
+  endif()
+endforeach()
+if(TARGET hw_swap_test AND TARGET tvmpc_sim_bridge)
+  add_dependencies(hw_swap_test tvmpc_sim_bridge)
 endif()

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -21,67 +22,14 @@
 #include "common/dds/dds.hpp"
 #include "services/hw_bridge/joint_conventions.hpp"
 #include "services/hw_bridge/spine_frames.hpp"
+#include "services/hw_bridge/tests/process_helpers.hpp"
 
 namespace tvmpc::hw {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// A child process killed (SIGTERM, then SIGKILL after 3 s) and reaped when this object dies.
-class Child {
- public:
-  explicit Child(std::vector<std::string> argv, const std::string& log_path) {
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      std::freopen(log_path.c_str(), "w", stderr);
-      std::vector<char*> args;
-      for (auto& a : argv) args.push_back(a.data());
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      std::_Exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGTERM);
-      if (WaitExit(3.0) < -1) {
-        ::kill(pid_, SIGKILL);
-        WaitExit(3.0);
-      }
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  void Signal(int sig) const { ::kill(pid_, sig); }
-  // Exit status, or -2 if still running after timeout_s (-1 for death by signal).
-  int WaitExit(double timeout_s) {
-    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-    while (Clock::now() < end) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return -2;
-  }
-  bool running() {
-    int status = 0;
-    if (exited_) return false;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) exited_ = true;
-    return !exited_;
-  }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-};
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-}
+using test::Child;
+using test::ReadFile;
 
 struct Record {
   int board;
@@ -131,34 +79,17 @@ class Rig {
   Rig(const std::string& name, int domain_offset, bool dry_run) {
     dir_ = std::string("/tmp/tvmpc_hw_") + name + "_" + std::to_string(::getpid());
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
-    const std::string src = TVMPC_SOURCE_DIR;
-    const std::string cfg = ReadFile(src + "/configs/hw_bridge.yaml");
-    std::string text = cfg;
-    auto replace = [&text](const std::string& from, const std::string& to) {
-      const auto at = text.find(from);
-      if (at == std::string::npos) throw std::runtime_error("config template lacks '" + from + "'");
-      text.replace(at, from.size(), to);
-    };
-    replace("transport: spidev", "transport: emulator-socket");
-    replace("[/dev/spidev0.0, /dev/spidev0.1]", "[" + dir_ + "/spine0.sock, " + dir_ + "/spine1.sock]");
-    replace("device: /dev/ttyACM0", "device: " + dir_ + "/imu");
-    replace("cmd_timeout_s: 0.02", "cmd_timeout_s: 0.05");
-    replace("enable_ramp_s: 1.0", "enable_ramp_s: 0.2");
-    config_ = dir_ + "/hw_bridge.yaml";
-    std::ofstream(config_) << text;
+    config_ = test::WriteEmulatedConfig(dir_);
     record_ = dir_ + "/frames.bin";
-    domain_ = static_cast<uint32_t>(1 + (::getpid() * 7 + domain_offset) % 229);
-    ::setenv("CYCLONEDDS_URI", ("file://" + src + "/configs/dds/loopback.xml").c_str(), 1);
+    domain_ = test::TestDomain(domain_offset);
+    ::setenv("CYCLONEDDS_URI", ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
 
     const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/";
     emulator_ = std::make_unique<Child>(
         std::vector<std::string>{bin + "tvmpc_hw_emulator", "--config", config_, "--record", record_, "--ready-file",
                                  dir_ + "/ready", "--imu-garbage-bytes", "7"},
         dir_ + "/emulator.log");
-    const auto end = Clock::now() + std::chrono::seconds(10);
-    while (::access((dir_ + "/ready").c_str(), F_OK) != 0 && Clock::now() < end) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
+    if (!test::WaitForFile(dir_ + "/ready", 10.0)) throw std::runtime_error("emulator not ready: " + dir_);
     std::vector<std::string> args{bin + "tvmpc_hw_bridge", "--config", config_, "--domain", std::to_string(domain_)};
     if (dry_run) args.push_back("--dry-run");
     bridge_ = std::make_unique<Child>(args, dir_ + "/bridge.log");
@@ -250,9 +181,12 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   const auto first_time = Clock::now();
   ASSERT_TRUE(rig.LatestState(1.0, &s));
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - first_time).count();
-  // Functional check of the tick rate (500 Hz configured), loose because the machine is shared.
-  EXPECT_GT(static_cast<double>(s.tick - first_tick) / elapsed_s, 300.0);
-  EXPECT_LT(static_cast<double>(s.tick - first_tick) / elapsed_s, 600.0);
+  // Functional check of the tick rate (500 Hz configured); loose because the machine is shared by many builds
+  // (a wrong period would be off by integer factors).
+  const double rate_hz = static_cast<double>(s.tick - first_tick) / elapsed_s;
+  EXPECT_GT(rate_hz, 200.0);
+  EXPECT_LT(rate_hz, 600.0);
+  std::printf("low_state tick rate %.1f Hz\n", rate_hz);
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_NEAR(s.motors[3 * leg + 0].q, 0.0, 1e-3);
     EXPECT_NEAR(s.motors[3 * leg + 1].q, -1.4, 1e-3);

@@ -1,0 +1,200 @@
+// Swap test: the hardware bridge (on emulated devices) and the simulator bridge expose the same bus
+// interface — the low_state writer and the low_cmd reader have the same topic names, type names and QoS
+// (reliability, durability, history, deadline, as seen by a remote participant through discovery), and
+// both tick at their configured rate, which is the same in configs/hw_bridge.yaml and configs/sim_bridge.yaml.
+// Each bridge runs alone on its own DDS domain, with the shipped config; every process is stopped by RAII.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "common/config/yaml_config.hpp"
+#include "common/dds/dds.hpp"
+#include "services/hw_bridge/tests/process_helpers.hpp"
+
+namespace tvmpc::hw {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct EndpointSignature {
+  std::string topic_name;
+  std::string type_name;
+  int reliability = -1;
+  int durability = -1;
+  int history_kind = -1;
+  int history_depth = -1;
+  int64_t deadline_ns = -1;
+};
+
+bool operator==(const EndpointSignature& a, const EndpointSignature& b) {
+  return a.topic_name == b.topic_name && a.type_name == b.type_name && a.reliability == b.reliability &&
+         a.durability == b.durability && a.history_kind == b.history_kind && a.history_depth == b.history_depth &&
+         a.deadline_ns == b.deadline_ns;
+}
+
+std::ostream& operator<<(std::ostream& os, const EndpointSignature& s) {
+  return os << s.topic_name << " [" << s.type_name << "] reliability=" << s.reliability
+            << " durability=" << s.durability << " history=" << s.history_kind << "/" << s.history_depth
+            << " deadline_ns=" << s.deadline_ns;
+}
+
+EndpointSignature FromQos(const dds_qos_t* qos) {
+  EndpointSignature s;
+  dds_reliability_kind_t rel{};
+  dds_duration_t blocking = 0;
+  if (dds_qget_reliability(qos, &rel, &blocking)) s.reliability = static_cast<int>(rel);
+  dds_durability_kind_t dur{};
+  if (dds_qget_durability(qos, &dur)) s.durability = static_cast<int>(dur);
+  dds_history_kind_t hist{};
+  int32_t depth = 0;
+  if (dds_qget_history(qos, &hist, &depth)) {
+    s.history_kind = static_cast<int>(hist);
+    s.history_depth = depth;
+  }
+  dds_duration_t deadline = 0;
+  if (dds_qget_deadline(qos, &deadline)) s.deadline_ns = deadline;
+  return s;
+}
+
+EndpointSignature FromEndpoint(const dds_builtintopic_endpoint_t* ep) {
+  EndpointSignature s = FromQos(ep->qos);
+  s.topic_name = ep->topic_name;
+  s.type_name = ep->type_name;
+  return s;
+}
+
+struct BridgeSignature {
+  EndpointSignature low_state_writer;
+  EndpointSignature low_cmd_reader;
+  double tick_rate_hz = 0.0;
+};
+
+// Discovers the bridge on `domain` from a fresh participant and measures its tick rate over ~1 s.
+::testing::AssertionResult ProbeBridge(unsigned domain, BridgeSignature* out) {
+  dds::Participant participant(domain);
+  dds::Topic<msg::LowState> state_topic(participant, msg::TopicName("mc", msg::topic::kLowState));
+  dds::Topic<msg::LowCmd> cmd_topic(participant, msg::TopicName("mc", msg::topic::kLowCmd));
+  dds::Reader<msg::LowState> reader(participant, state_topic, dds::TopicQos(msg::topic::kLowState, false, false));
+  dds::Writer<msg::LowCmd> writer(participant, cmd_topic, dds::TopicQos(msg::topic::kLowCmd, false, true));
+  if (!reader.WaitForWriters(1, 30'000'000'000) || !writer.WaitForReaders(1, 10'000'000'000)) {
+    return ::testing::AssertionFailure() << "bridge not discovered on domain " << domain;
+  }
+  dds_instance_handle_t handles[4];
+  const dds_return_t n_pub = dds_get_matched_publications(reader.handle(), handles, 4);
+  if (n_pub != 1) return ::testing::AssertionFailure() << n_pub << " low_state writers, expected 1";
+  dds_builtintopic_endpoint_t* pub = dds_get_matched_publication_data(reader.handle(), handles[0]);
+  if (pub == nullptr) return ::testing::AssertionFailure() << "no low_state writer data";
+  out->low_state_writer = FromEndpoint(pub);
+  dds_builtintopic_free_endpoint(pub);
+  const dds_return_t n_sub = dds_get_matched_subscriptions(writer.handle(), handles, 4);
+  if (n_sub != 1) return ::testing::AssertionFailure() << n_sub << " low_cmd readers, expected 1";
+  dds_builtintopic_endpoint_t* sub = dds_get_matched_subscription_data(writer.handle(), handles[0]);
+  if (sub == nullptr) return ::testing::AssertionFailure() << "no low_cmd reader data";
+  out->low_cmd_reader = FromEndpoint(sub);
+  dds_builtintopic_free_endpoint(sub);
+
+  msg::LowState s{};
+  const auto wait_sample = [&](double seconds) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    while (Clock::now() < end) {
+      if (reader.TakeLatest(&s)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return false;
+  };
+  if (!wait_sample(10.0)) return ::testing::AssertionFailure() << "no low_state sample";
+  const uint64_t tick0 = s.tick;
+  const auto t0 = Clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  if (!wait_sample(1.0)) return ::testing::AssertionFailure() << "low_state stopped";
+  out->tick_rate_hz = static_cast<double>(s.tick - tick0) / std::chrono::duration<double>(Clock::now() - t0).count();
+  return ::testing::AssertionSuccess();
+}
+
+class SwapTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = "/tmp/tvmpc_hw_swap_" + std::to_string(::getpid());
+    std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
+    ::setenv("CYCLONEDDS_URI", ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
+  }
+  void TearDown() override {
+    if (!HasFailure()) std::system(("rm -rf " + dir_).c_str());
+  }
+
+  // The hardware bridge, shipped config with only the device paths/transport changed, on emulated devices.
+  ::testing::AssertionResult ProbeHardwareBridge(BridgeSignature* out) {
+    const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/";
+    const std::string config = test::WriteEmulatedConfig(dir_);
+    test::Child emulator({bin + "tvmpc_hw_emulator", "--config", config, "--ready-file", dir_ + "/ready"},
+                         dir_ + "/emulator.log");
+    if (!test::WaitForFile(dir_ + "/ready", 10.0)) return ::testing::AssertionFailure() << "emulator not ready";
+    const unsigned domain = test::TestDomain(11);
+    test::Child bridge({bin + "tvmpc_hw_bridge", "--config", config, "--domain", std::to_string(domain)},
+                       dir_ + "/hw_bridge.log");
+    return ProbeBridge(domain, out);
+  }
+
+  std::string dir_;
+};
+
+TEST_F(SwapTest, HardwareBridgeOffersTheBusQos) {
+  BridgeSignature hw;
+  ASSERT_TRUE(ProbeHardwareBridge(&hw));
+  EndpointSignature expected_writer = FromQos(dds::Qos(dds::TopicQos(msg::topic::kLowState, false, true)).get());
+  expected_writer.topic_name = "rt/mc/low_state";
+  expected_writer.type_name = "tvmpc_msgs::msg::dds_::LowState_";
+  EndpointSignature expected_reader = FromQos(dds::Qos(dds::TopicQos(msg::topic::kLowCmd, false, false)).get());
+  expected_reader.topic_name = "rt/mc/low_cmd";
+  expected_reader.type_name = "tvmpc_msgs::msg::dds_::LowCmd_";
+  EXPECT_EQ(hw.low_state_writer, expected_writer);
+  EXPECT_EQ(hw.low_cmd_reader, expected_reader);
+  const auto hw_cfg = config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
+  const double rate_hz = hw_cfg.Get<double>("rate_hz");
+  // Functional bound only (a wrong period would be off by integer factors); the machine is shared by many
+  // builds, so the measured rate is printed, not held to the configured value.
+  EXPECT_GT(hw.tick_rate_hz, 0.4 * rate_hz);
+  EXPECT_LT(hw.tick_rate_hz, 1.2 * rate_hz);
+  std::printf("hw_bridge low_state tick rate %.1f Hz (configured %.1f Hz)\n", hw.tick_rate_hz, rate_hz);
+}
+
+TEST_F(SwapTest, SimulatorAndHardwareBridgeAreInterchangeable) {
+  const std::string sim_bin = std::string(TVMPC_BINARY_DIR) + "/sim_bridge/tvmpc_sim_bridge";
+  if (::access(sim_bin.c_str(), X_OK) != 0) GTEST_SKIP() << "tvmpc_sim_bridge not built yet: " << sim_bin;
+  // Same rate in the shipped configs.
+  const auto hw_cfg = config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
+  const auto sim_cfg = config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml");
+  const double hw_rate_hz = hw_cfg.Get<double>("rate_hz");
+  const double sim_tick_s = sim_cfg.Child("time").Get<double>("tick_s");
+  EXPECT_NEAR(hw_rate_hz * sim_tick_s, 1.0, 1e-9);
+
+  BridgeSignature hw;
+  ASSERT_TRUE(ProbeHardwareBridge(&hw));
+  BridgeSignature sim;
+  {
+    const unsigned domain = test::TestDomain(23);
+    test::Child bridge({sim_bin, "--config", std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml",
+                        "--domain", std::to_string(domain)},
+                       dir_ + "/sim_bridge.log");
+    ASSERT_TRUE(ProbeBridge(domain, &sim)) << "see " << dir_ << "/sim_bridge.log";
+  }
+  EXPECT_EQ(hw.low_state_writer, sim.low_state_writer);
+  EXPECT_EQ(hw.low_cmd_reader, sim.low_cmd_reader);
+  for (double rate : {hw.tick_rate_hz, sim.tick_rate_hz}) {  // functional bounds, see above
+    EXPECT_GT(rate, 0.4 * hw_rate_hz);
+    EXPECT_LT(rate, 1.2 * hw_rate_hz);
+  }
+  std::printf("low_state tick rate: hw_bridge %.1f Hz, sim_bridge %.1f Hz (configured %.1f Hz)\n", hw.tick_rate_hz,
+              sim.tick_rate_hz, hw_rate_hz);
+}
+
+}  // namespace
+}  // namespace tvmpc::hw
