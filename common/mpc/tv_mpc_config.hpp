@@ -12,15 +12,17 @@
 
 namespace tvmpc::mpc {
 
-// Diagonal weights of the cost ‖X − X*‖²_L + ‖U‖²_K (eq. 25). Defaults were tuned in the offline closed-loop
-// tests (common/mpc/tests/closed_loop_test.cpp); they are MIT's convex-MPC weights translated to this state:
-// a quaternion component is about half an angle, so its weight is four times MIT's angle weight.
+// Diagonal weights of the cost ‖X − X*‖²_L + ‖U‖²_K (eq. 25), the same at every step 1..N. Defaults were tuned
+// in the offline closed-loop tests (common/mpc/tests/closed_loop_test.cpp): with the paper's rule (reference =
+// previous prediction) the command and the targets enter only through the tail, so position weights must be high
+// and the force weight low, or the body sags and drifts (force 1e-5 sagged 3 cm in a 3 s trot). A quaternion
+// component is about half an angle: weight 200 on q ≈ 50 per rad² on the angle.
 struct MpcWeights {
-  Eigen::Vector3d position = Eigen::Vector3d(20, 20, 50);      // r [1/m²]
+  Eigen::Vector3d position = Eigen::Vector3d(300, 300, 300);     // r [1/m²]
   Eigen::Vector3d velocity = Eigen::Vector3d(1, 1, 1);          // ṙ [s²/m²]
   Eigen::Vector3d angular_momentum = Eigen::Vector3d(1, 1, 1);  // L2 [1/(N·m·s)²]
   Eigen::Vector4d quaternion = Eigen::Vector4d(200, 200, 200, 200);  // q (w, x, y, z)
-  double force = 1e-5;                                          // K, every force component [1/N²]
+  double force = 1e-6;                                          // K, every force component [1/N²]
   State StateDiagonal() const;
 };
 

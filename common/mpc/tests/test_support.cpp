@@ -1,0 +1,187 @@
+#include "common/mpc/tests/test_support.hpp"
+
+#include <cmath>
+
+namespace tvmpc::mpc::testing {
+namespace {
+
+constexpr double kLongAgo = -1e9;
+
+double TrotOffset(int leg) { return (leg == 0 || leg == 3) ? 0.0 : 0.5; }
+
+}  // namespace
+
+State Rk4Step(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
+              const ContactFlags& contact, double h) {
+  const State k1 = SrbmDynamics(params, x, u, feet, contact);
+  const State k2 = SrbmDynamics(params, x + 0.5 * h * k1, u, feet, contact);
+  const State k3 = SrbmDynamics(params, x + 0.5 * h * k2, u, feet, contact);
+  const State k4 = SrbmDynamics(params, x + h * k3, u, feet, contact);
+  return x + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4);
+}
+
+State Integrate(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
+                const ContactFlags& contact, double duration, int substeps) {
+  State y = x;
+  const double h = duration / substeps;
+  for (int i = 0; i < substeps; ++i) y = Rk4Step(params, y, u, feet, contact, h);
+  return y;
+}
+
+MeasuredState ToMeasured(const SrbmParams& params, const State& x) {
+  MeasuredState m;
+  m.position_world = x.segment<3>(kPos);
+  m.velocity_world = x.segment<3>(kVel);
+  m.orientation = VectorToQuat(x.segment<4>(kQuat)).normalized();
+  m.omega_world = AngularVelocityWorld(params, x);
+  return m;
+}
+
+const std::array<Eigen::Vector3d, kNumLegs>& NominalFootOffsets() {
+  static const std::array<Eigen::Vector3d, kNumLegs> offsets = {
+      Eigen::Vector3d(0.19, -0.114, 0), Eigen::Vector3d(0.19, 0.114, 0), Eigen::Vector3d(-0.19, -0.114, 0),
+      Eigen::Vector3d(-0.19, 0.114, 0)};
+  return offsets;
+}
+
+Eigen::Vector3d RollPitchYaw(const Eigen::Vector4d& q) {
+  const Eigen::Matrix3d R = RotationFromQuat(q);
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+}
+
+TestGait::TestGait(const TestGaitSpec& spec) : spec_(spec) {
+  if (!spec_.terrain) {
+    spec_.terrain = [](const Eigen::Vector3d&, double) { return TerrainPlane(); };
+  }
+}
+
+bool TestGait::InStance(int leg, double t) const {
+  if (spec_.pattern == TestPattern::kTrot) {
+    return std::fmod(t / spec_.period_s - TrotOffset(leg) + 2.0, 1.0) < 0.5;
+  }
+  return spec_.pattern == TestPattern::kStand || t < spec_.lift_off_s || t >= spec_.landing_s;
+}
+
+double TestGait::StanceStart(int leg, double t) const {
+  switch (spec_.pattern) {
+    case TestPattern::kStand:
+      return kLongAgo;
+    case TestPattern::kTrot: {
+      const double phase = std::fmod(t / spec_.period_s - TrotOffset(leg) + 2.0, 1.0);
+      return t - phase * spec_.period_s;
+    }
+    case TestPattern::kLeap:
+      return t < spec_.lift_off_s ? kLongAgo : spec_.landing_s;
+  }
+  return kLongAgo;
+}
+
+Eigen::Vector3d TestGait::PredictFoothold(int leg, double t_mid, double t_now, const State& x_now,
+                                          const FootholdCommand& command) const {
+  Eigen::Vector3d body;
+  Eigen::Matrix3d R;
+  if (spec_.pattern == TestPattern::kLeap && t_mid >= spec_.landing_s) {
+    body = spec_.leap_target_position;
+    R = spec_.leap_target_orientation.normalized().toRotationMatrix();
+  } else {
+    const double dt = std::max(0.0, t_mid - t_now);
+    body = x_now.segment<3>(kPos) + command.velocity_world * dt;
+    const double yaw = HeadingYaw(VectorToQuat(x_now.segment<4>(kQuat))) + command.yaw_rate_rad_s * dt;
+    R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (command.alignment == BodyAlignment::kPlane) {
+      const TerrainPlane plane = spec_.terrain(body, t_mid);
+      R = PlaneAlignedOrientation(plane.normal(), yaw, 0, 0).toRotationMatrix();
+    }
+  }
+  Eigen::Vector3d foot = body + R * NominalFootOffsets()[leg];
+  const TerrainPlane plane = spec_.terrain(foot, t_mid);
+  foot.z() = plane.HeightAt(foot.x(), foot.y());
+  return foot;
+}
+
+void TestGait::Fill(double t_now, const State& x_now, const FootholdCommand& command, int horizon, double dt_s,
+                    HorizonSchedule* schedule) {
+  const double stance_s = spec_.pattern == TestPattern::kTrot ? 0.5 * spec_.period_s : 1e9;
+  auto midpoint = [&](double start) {
+    return spec_.pattern == TestPattern::kLeap && start >= spec_.landing_s ? start : start + 0.5 * stance_s;
+  };
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double t = t_now + 0.5 * dt_s;
+    if (!InStance(leg, t)) {
+      locked_[leg] = false;
+      continue;
+    }
+    const double start = StanceStart(leg, t);
+    if (!locked_[leg] || std::abs(locked_start_[leg] - start) > 1e-9) {
+      locked_[leg] = true;
+      locked_start_[leg] = start;
+      locked_position_[leg] = PredictFoothold(leg, std::max(t_now, midpoint(start)), t_now, x_now, command);
+    }
+  }
+  schedule->horizon = horizon;
+  schedule->dt_s = dt_s;
+  for (int k = 0; k < horizon; ++k) {
+    const double t = t_now + (k + 0.5) * dt_s;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const bool stance = InStance(leg, t);
+      schedule->in_contact[k][leg] = stance;
+      schedule->mu[k][leg] = spec_.mu;
+      schedule->fz_max_n[k][leg] = spec_.fz_max_n;
+      Eigen::Vector3d foot;
+      if (stance) {
+        const double start = StanceStart(leg, t);
+        foot = (locked_[leg] && std::abs(locked_start_[leg] - start) < 1e-9)
+                   ? locked_position_[leg]
+                   : PredictFoothold(leg, midpoint(start), t_now, x_now, command);
+      } else {
+        foot = PredictFoothold(leg, t, t_now, x_now, command);
+      }
+      schedule->foot_position_world[k][leg] = foot;
+      schedule->plane_rotation[k][leg] = spec_.terrain(foot, t).rotation;
+    }
+  }
+}
+
+ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command, const State& x0, int steps,
+                            const HeuristicFiller& heuristic, int substeps) {
+  const SrbmParams& params = mpc->config().body;
+  const double dt = mpc->config().dt_s;
+  const int N = mpc->config().horizon;
+  ClosedLoopLog log;
+  State x = x0;
+  PlannerInput input;
+  PlannerOutput output;
+  for (int step = 0; step < steps; ++step) {
+    const double t = step * dt;
+    input.restart = false;
+    input.measured = ToMeasured(params, x);
+    gait->Fill(t, x, command, N, dt, &input.schedule);
+    heuristic(t, x, &input);
+    log.time.push_back(t);
+    log.state.push_back(x);
+    if (mpc->Update(input, &output) != PlannerStatus::kOk) {
+      ++log.failures;
+      output.forces[0].setZero();
+    }
+    log.total_qp_iterations += output.qp_iterations;
+    const Input& u = output.forces[0];
+    log.force.push_back(u);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!input.schedule.in_contact[0][leg]) continue;
+      const Eigen::Vector3d p = input.schedule.plane_rotation[0][leg].transpose() * u.segment<3>(3 * leg);
+      const double mu = input.schedule.mu[0][leg];
+      const double violation = std::max({std::abs(p.x()) - mu * p.z(), std::abs(p.y()) - mu * p.z(), -p.z(),
+                                         p.z() - input.schedule.fz_max_n[0][leg]});
+      log.max_friction_violation_n = std::max(log.max_friction_violation_n, violation);
+    }
+    FootPositions feet = input.schedule.foot_position_world[0];
+    x = Integrate(params, x, u, feet, input.schedule.in_contact[0], dt, substeps);
+    x.segment<4>(kQuat).normalize();
+  }
+  log.time.push_back(steps * dt);
+  log.state.push_back(x);
+  return log;
+}
+
+}  // namespace tvmpc::mpc::testing
