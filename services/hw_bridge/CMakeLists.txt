@@ -29,6 +29,7 @@ tvmpc_test(hw_tests
     tests/safety_layer_test.cpp
     tests/spine_device_test.cpp
     tests/msg_translation_test.cpp
+    tests/hw_bridge_config_test.cpp
     tests/alloc_counter.cpp
   DEPS tvmpc_hw tvmpc_hw_emulation tvmpc_hw_msgs
   LABELS unit
@@ -66,4 +67,10 @@ foreach(test_target hw_bridge_process_test hw_swap_test)
 endforeach()
 if(TARGET hw_swap_test AND TARGET tvmpc_sim_bridge)
   add_dependencies(hw_swap_test tvmpc_sim_bridge)
+endif()
+
+if(TVMPC_BUILD_BENCHMARKS)
+  add_executable(hw_bench bench/hw_bench.cpp)
+  target_link_libraries(hw_bench PRIVATE tvmpc_hw_emulation benchmark::benchmark)
+  tvmpc_warnings(hw_bench)
 endif()
