@@ -10,7 +10,7 @@
 namespace tvmpc::msg {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // keys in IDL order
 
 [[noreturn]] void Fail(const std::string& path, const std::string& problem) {
   throw JsonCodecError((path.empty() ? std::string("<message>") : path) + ": " + problem);
@@ -115,8 +115,8 @@ void Decode(const json& j, const std::string& path, T* out) {
 }  // namespace
 
 #define TVMPC_DEFINE_JSON(Type)                                                     \
-  nlohmann::json ToJson(const Type& message) { return Encode(message); }           \
-  void FromJson(const nlohmann::json& json, Type* out) {                            \
+  nlohmann::ordered_json ToJson(const Type& message) { return Encode(message); }   \
+  void FromJson(const nlohmann::ordered_json& json, Type* out) {                    \
     *out = Type{};                                                                  \
     Decode(json, "", out);                                                          \
   }                                                                                 \

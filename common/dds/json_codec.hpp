@@ -1,7 +1,7 @@
 #pragma once
 // JSON form of every message type, used by tvmpc_probe, Python test harnesses and the launcher.
 // One JSON object per sample; nested structs are objects, arrays are arrays, bounded strings are
-// strings, all numbers exact (doubles printed with round-trip precision). NaN/inf doubles are
+// strings, keys in IDL order, all numbers exact (doubles printed with round-trip precision). NaN/inf doubles are
 // written as null (JSON has no NaN) and null reads back as NaN.
 // Tools only: these functions allocate.
 
@@ -23,8 +23,8 @@ class JsonCodecError : public std::runtime_error {
 };
 
 #define TVMPC_DECLARE_JSON(Type)                      \
-  nlohmann::json ToJson(const Type& message);         \
-  void FromJson(const nlohmann::json& json, Type* out);
+  nlohmann::ordered_json ToJson(const Type& message); \
+  void FromJson(const nlohmann::ordered_json& json, Type* out);
 TVMPC_DECLARE_JSON(LowState)
 TVMPC_DECLARE_JSON(LowCmd)
 TVMPC_DECLARE_JSON(BodyState)

@@ -70,10 +70,10 @@ TYPED_TEST(JsonCodecTyped, EveryFieldRoundTripsExactly) {
 TYPED_TEST(JsonCodecTyped, MissingFieldsAreZeroAndUnknownFieldsRejected) {
   TypeParam decoded{};
   FillDistinct(&decoded, 3);
-  FromJson(nlohmann::json::object(), &decoded);
+  FromJson(nlohmann::ordered_json::object(), &decoded);
   EXPECT_EQ(FlattenFields(decoded), FlattenFields(TypeParam{}));
   try {
-    FromJson(nlohmann::json{{"stamp_ns", 5}, {"no_such_field", 1}}, &decoded);
+    FromJson(nlohmann::ordered_json{{"stamp_ns", 5}, {"no_such_field", 1}}, &decoded);
     FAIL() << "expected JsonCodecError";
   } catch (const JsonCodecError& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_field: unknown field"), std::string::npos) << e.what();
@@ -82,7 +82,7 @@ TYPED_TEST(JsonCodecTyped, MissingFieldsAreZeroAndUnknownFieldsRejected) {
 
 TEST(JsonCodecTest, NestedPathsInErrors) {
   LowCmd cmd{};
-  nlohmann::json j = ToJson(cmd);
+  nlohmann::ordered_json j = ToJson(cmd);
   j["motors"][2]["kp"] = "stiff";
   try {
     FromJson(j, &cmd);
@@ -125,7 +125,7 @@ TEST(JsonCodecTest, NanIsNullAndBack) {
   state.position[1] = std::nan("");
   state.velocity[0] = -0.0;
   state.terrain.quality = 1e-310;  // subnormal survives
-  const nlohmann::json j = ToJson(state);
+  const nlohmann::ordered_json j = ToJson(state);
   EXPECT_TRUE(j["position"][1].is_null());
   BodyState back{};
   FromJson(j, &back);
