@@ -143,6 +143,17 @@ class Teardown(LauncherTestCase):
             self.assertIn("stubborn ignored SIGTERM", output)
             self.assert_nothing_survives(run, helpers)
 
+    def test_lost_heartbeat_is_a_failure_with_restart(self):
+        with harness.Composition(composition("liveness"), test_id=self.id()) as run:
+            code = run.wait(90)
+            output = run.output()
+            self.assertEqual(code, 1)
+            self.assertEqual(len(run.pids()["fading"]), 2, "fading was not restarted once")
+            self.assertEqual(output.count("process fading sent no heartbeat for"), 2)
+            self.assertIn("restarting (1/1, policy on-failure:1)", output)
+            self.assertIn("it is required, stopping everything", output)
+            self.assert_nothing_survives(run)
+
     def test_ctrl_c_tears_everything_down(self):
         self._signal_teardown(signal.SIGINT, 130)
 

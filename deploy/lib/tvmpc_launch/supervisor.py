@@ -277,6 +277,8 @@ class Supervisor:
     def _on_exit(self, managed, returncode, forced=False):
         spec = managed.spec
         status = processes.describe_status(returncode)
+        if forced:
+            status = f"lost its heartbeat and was stopped ({status})"
         managed.state = "exited"
         if spec.terminal:
             code = processes.exit_code_of(returncode)

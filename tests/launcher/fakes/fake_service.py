@@ -31,6 +31,8 @@ def main():
     parser.add_argument("--ignore-sigterm", action="store_true")
     parser.add_argument("--helper", action="store_true",
                         help="fork a long-lived helper process (same process group)")
+    parser.add_argument("--heartbeat-for", type=float,
+                        help="stop heartbeating (but keep running) after this many seconds")
     parser.add_argument("--output", help="recorder stand-in: write a line to this file")
     parser.add_argument("--scenario", help="commander stand-in: print this file's first line")
     parser.add_argument("--summary", help="commander stand-in: write a JSON summary here on exit")
@@ -62,6 +64,12 @@ def main():
     try:
         started = time.monotonic()
         while args.exit_after is None or time.monotonic() - started < args.exit_after:
+            if (publisher is not None and args.heartbeat_for is not None
+                    and time.monotonic() - started >= args.heartbeat_for):
+                print(f"fake {args.name} stops heartbeating", flush=True)
+                publisher.kill()
+                publisher.wait()
+                publisher = None
             if publisher is not None and publisher.poll() is not None:
                 # e.g. the group's SIGTERM at teardown: keep running (a --ignore-sigterm
                 # process must still be there for the SIGKILL), just without heartbeats.
