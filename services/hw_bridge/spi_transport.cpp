@@ -61,7 +61,7 @@ TransferStatus SpidevTransport::Transfer(const uint8_t* tx, uint8_t* rx, std::si
   transfer.len = static_cast<uint32_t>(n);
   transfer.speed_hz = speed_hz_;
   transfer.bits_per_word = 8;
-  transfer.cs_change = 1;
+  transfer.cs_change = 0;  // release chip select after the frame (one frame = one message)
   const int rc = ::ioctl(fd_, SPI_IOC_MESSAGE(1), &transfer);
   if (rc < 0) return TransferStatus::kIoError;
   return static_cast<std::size_t>(rc) == n ? TransferStatus::kOk : TransferStatus::kShort;

@@ -104,6 +104,10 @@ class Rig {
                                                              dds::TopicQos(msg::topic::kLowCmd, false, true));
     estop_writer_ = std::make_unique<dds::Writer<msg::Estop>>(*participant_, *estop_topic_,
                                                               dds::TopicQos(msg::topic::kEstop, false, true));
+    diag_topic_ =
+        std::make_unique<dds::Topic<msg::Diagnostics>>(*participant_, msg::TopicName("mc", msg::topic::kDiagnostics));
+    diag_reader_ = std::make_unique<dds::Reader<msg::Diagnostics>>(
+        *participant_, *diag_topic_, dds::TopicQos(msg::topic::kDiagnostics, false, false));
   }
   ~Rig() {
     StopCommands();
@@ -145,6 +149,21 @@ class Rig {
     }
     return got;
   }
+  // Waits up to `seconds` for a hw_bridge heartbeat in `state`; the last one seen goes to *out.
+  bool WaitForHeartbeat(msg::Lifecycle state, double seconds, msg::Diagnostics* out) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    while (Clock::now() < end) {
+      bool match = false;
+      diag_reader_->TakeEach([&](const msg::Diagnostics& d) {
+        if (std::string(d.service_name) != "hw_bridge") return;
+        *out = d;
+        match = match || d.lifecycle_state == msg::ToU8(state);
+      });
+      if (match) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
   bool WaitForBridge(double seconds) {
     return state_reader_->WaitForWriters(1, static_cast<int64_t>(seconds * 1e9)) &&
            cmd_writer_->WaitForReaders(1, static_cast<int64_t>(seconds * 1e9)) &&
@@ -166,6 +185,8 @@ class Rig {
   std::unique_ptr<dds::Reader<msg::LowState>> state_reader_;
   std::unique_ptr<dds::Writer<msg::LowCmd>> cmd_writer_;
   std::unique_ptr<dds::Writer<msg::Estop>> estop_writer_;
+  std::unique_ptr<dds::Topic<msg::Diagnostics>> diag_topic_;
+  std::unique_ptr<dds::Reader<msg::Diagnostics>> diag_reader_;
   std::atomic<bool> run_commands_{false};
   std::thread command_thread_;
 };
@@ -210,11 +231,17 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
     EXPECT_NEAR(s.motors[3 * leg + 2].q, 1.6, 0.05) << "leg " << leg;
   }
   EXPECT_EQ(s.status_flags & (msg::kLowStateCmdTimeout | msg::kLowStateEstop), 0U);
+  msg::Diagnostics diag{};
+  EXPECT_TRUE(rig.WaitForHeartbeat(msg::Lifecycle::kActive, 1.5, &diag));
+  EXPECT_GT(diag.counters[0], 100) << "accepted commands";
 
   // 4. Command publisher stops: watchdog -> damping (flag), still damping after commands resume.
   rig.StopCommands();
   ASSERT_TRUE(rig.LatestState(0.3, &s));
   EXPECT_NE(s.status_flags & msg::kLowStateCmdTimeout, 0U);
+  EXPECT_TRUE(rig.WaitForHeartbeat(msg::Lifecycle::kDegraded, 1.5, &diag));
+  EXPECT_EQ(diag.counters[2], 1) << "watchdog trips";
+  EXPECT_NE(std::string(diag.last_error).find("watchdog"), std::string::npos) << diag.last_error;
 
   // 5. A corrupted command (bad checksum, marker gain 77) is rejected and never written.
   rig.SendEstop(false, "enable");  // refused: no fresh command
@@ -259,6 +286,20 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
       break;
     }
   }
+}
+
+TEST(HwBridgeProcess, MissingDeviceIsASetupErrorNamingThePath) {
+  const std::string dir = "/tmp/tvmpc_hw_missing_" + std::to_string(::getpid());
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str());
+  const std::string config = test::WriteEmulatedConfig(dir);  // no emulator is started
+  const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/tvmpc_hw_bridge";
+  {
+    Child bridge({bin, "--config", config, "--domain", std::to_string(test::TestDomain(57))}, dir + "/bridge.log");
+    EXPECT_EQ(bridge.WaitExit(20.0), 1);
+  }
+  const std::string log = ReadFile(dir + "/bridge.log");
+  EXPECT_NE(log.find(dir + "/spine0.sock"), std::string::npos) << log;
+  std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(HwBridgeProcess, DryRunNeverEnablesTheMotors) {
