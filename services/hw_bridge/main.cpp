@@ -55,7 +55,9 @@ SpineDevice::TransportFactory MakeTransportFactory(const SpineConfig& spine) {
     if (spine.transport == SpineTransportKind::kSpidev) {
       return std::make_unique<SpidevTransport>(path, static_cast<uint32_t>(spine.speed_hz));
     }
-    return std::make_unique<SocketTransport>(SocketTransport::Connect(path, spine.emulator_timeout_ms));
+    constexpr int kEmulatorStartWaitMs = 5000;  // the emulator may start in parallel (compositions)
+    return std::make_unique<SocketTransport>(
+        SocketTransport::Connect(path, spine.emulator_timeout_ms, kEmulatorStartWaitMs));
   };
 }
 

@@ -67,7 +67,7 @@ TransferStatus SpidevTransport::Transfer(const uint8_t* tx, uint8_t* rx, std::si
   return static_cast<std::size_t>(rc) == n ? TransferStatus::kOk : TransferStatus::kShort;
 }
 
-SocketTransport SocketTransport::Connect(const std::string& path, int timeout_ms) {
+SocketTransport SocketTransport::Connect(const std::string& path, int timeout_ms, int connect_wait_ms) {
   const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (fd < 0) ThrowErrno("spine: cannot create socket for emulated board", path);
   sockaddr_un addr;
@@ -78,9 +78,14 @@ SocketTransport SocketTransport::Connect(const std::string& path, int timeout_ms
     throw std::runtime_error("spine: emulator socket path too long: '" + path + "'");
   }
   std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
-  if (::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) < 0) {
-    ::close(fd);
-    ThrowErrno("spine: cannot connect to emulated board at", path);
+  for (int waited_ms = 0;; waited_ms += 20) {
+    if (::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) == 0) break;
+    const bool starting = errno == ENOENT || errno == ECONNREFUSED;
+    if (!starting || waited_ms >= connect_wait_ms) {
+      ::close(fd);
+      ThrowErrno("spine: cannot connect to emulated board at", path);
+    }
+    ::usleep(20000);
   }
   return SocketTransport(fd, timeout_ms);
 }

@@ -47,8 +47,10 @@ class SpidevTransport final : public SpiTransport {
 // A connected SOCK_SEQPACKET socket to an emulated board (owns the fd).
 class SocketTransport final : public SpiTransport {
  public:
-  // Connect to an emulator listening at `path` (throws std::runtime_error naming the path).
-  static SocketTransport Connect(const std::string& path, int timeout_ms);
+  // Connect to an emulator listening at `path`, retrying for up to connect_wait_ms while the socket does not
+  // exist yet or refuses (emulator still starting). Throws std::runtime_error naming the path.
+  // timeout_ms: reply deadline of each Transfer().
+  static SocketTransport Connect(const std::string& path, int timeout_ms, int connect_wait_ms);
   // Adopt an already connected fd (e.g. one end of socketpair(AF_UNIX, SOCK_SEQPACKET)).
   SocketTransport(int fd, int timeout_ms);
   ~SocketTransport() override;

@@ -18,6 +18,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -74,8 +75,15 @@ int Run(const Options& opt) {
       throw std::runtime_error("emulator: --initial-pose must be folded or stand");
     }
   }
+  // Rehearsal configs put the devices under a fresh /tmp folder: create the folders.
+  for (const std::string& path : {cfg.spine.devices[0], cfg.spine.devices[1], cfg.imu.device}) {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+  }
   MotorModelConfig model;
   model.period_s = 1.0 / cfg.rate_hz;
+  // The IMU link first: once the board sockets exist, a connecting bridge finds every device.
+  PtyImuEmulator imu(cfg.imu.device, opt.seed);
   std::array<std::unique_ptr<SpineBoardEmulator>, kNumBoards> boards;
   std::array<int, kNumBoards> listen_fds{-1, -1};
   std::array<int, kNumBoards> client_fds{-1, -1};
@@ -84,7 +92,6 @@ int Run(const Options& opt) {
     boards[static_cast<size_t>(b)]->set_keep_frames(false);
     listen_fds[static_cast<size_t>(b)] = Listen(cfg.spine.devices[static_cast<size_t>(b)]);
   }
-  PtyImuEmulator imu(cfg.imu.device, opt.seed);
   std::ofstream record;
   if (!opt.record_path.empty()) {
     record.open(opt.record_path, std::ios::binary | std::ios::trunc);

@@ -70,5 +70,23 @@ TEST(HwBridgeConfig, ErrorsNameTheKey) {
   EXPECT_EQ(LoadModified("rate_hz: 500.0", "rate_hz: 1000.0"), "");
 }
 
+// The emulated-devices config differs from the robot's only in transport, device paths and enable_on_start.
+TEST(HwBridgeConfig, EmulatedConfigMatchesTheRobotConfig) {
+  const HwBridgeConfig robot = LoadHwBridgeConfig(kShipped);
+  const HwBridgeConfig emulated = LoadHwBridgeConfig(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge_emulated.yaml");
+  EXPECT_EQ(emulated.spine.transport, SpineTransportKind::kEmulatorSocket);
+  EXPECT_TRUE(emulated.safety.enable_on_start);
+  EXPECT_EQ(emulated.rate_hz, robot.rate_hz);
+  EXPECT_EQ(emulated.dry_run, robot.dry_run);
+  EXPECT_EQ(emulated.conventions.knee_scale, robot.conventions.knee_scale);
+  EXPECT_EQ(emulated.conventions.hip_offset_rad, robot.conventions.hip_offset_rad);
+  EXPECT_EQ(emulated.conventions.knee_offset_rad, robot.conventions.knee_offset_rad);
+  EXPECT_EQ(emulated.imu.R_body_sensor, robot.imu.R_body_sensor);
+  EXPECT_EQ(emulated.safety.cmd_timeout_s, robot.safety.cmd_timeout_s);
+  EXPECT_EQ(emulated.safety.kp_max, robot.safety.kp_max);
+  EXPECT_EQ(emulated.safety.q_max_rad, robot.safety.q_max_rad);
+  EXPECT_EQ(emulated.safety.damping_kd, robot.safety.damping_kd);
+}
+
 }  // namespace
 }  // namespace tvmpc::hw

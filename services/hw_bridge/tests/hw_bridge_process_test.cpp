@@ -262,7 +262,11 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   ASSERT_TRUE(rig.LatestState(0.6, &s));
   EXPECT_NE(s.status_flags & msg::kLowStateCmdBadChecksum, 0U);
 
-  // 6. SIGINT: the bridge damps, turns the motors off and exits 0.
+  // 6. Re-enable (causes gone), then SIGINT: the bridge damps for shutdown_damping_s, turns the motors off
+  //    and exits 0.
+  rig.SendEstop(false, "enable");
+  ASSERT_TRUE(rig.LatestState(0.4, &s));
+  EXPECT_EQ(s.status_flags & (msg::kLowStateCmdBadChecksum | msg::kLowStateCmdTimeout), 0U);
   rig.bridge().Signal(SIGINT);
   EXPECT_EQ(rig.bridge().WaitExit(5.0), 0);
   rig.StopCommands();
@@ -278,13 +282,25 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
     on += MotorsOn(r.command) ? 1 : 0;
   }
   EXPECT_GT(on, 500);
-  for (int b = 0; b < 2; ++b) {  // the last frame each board received is motors off
-    for (auto it = records.rbegin(); it != records.rend(); ++it) {
-      if (it->board != b) continue;
-      EXPECT_FALSE(MotorsOn(it->command)) << "board " << b;
-      EXPECT_FALSE(AnyTorque(it->command)) << "board " << b;
-      break;
+  // Each board's frames end with: active stand frames (kp 30), a run of damping frames (flags on, kp 0,
+  // kd = damping_kd 1) after SIGINT, and one motors-off frame.
+  for (int b = 0; b < 2; ++b) {
+    std::vector<SpineCommand> frames;
+    for (const Record& r : records) {
+      if (r.board == b) frames.push_back(r.command);
     }
+    ASSERT_GT(frames.size(), 100U);
+    EXPECT_FALSE(MotorsOn(frames.back())) << "board " << b;
+    EXPECT_FALSE(AnyTorque(frames.back())) << "board " << b;
+    std::size_t k = frames.size() - 1;
+    int damping = 0;
+    while (k > 0 && MotorsOn(frames[k - 1]) && frames[k - 1].kp_hip[0] == 0.0F && frames[k - 1].kd_hip[0] == 1.0F) {
+      ++damping;
+      --k;
+    }
+    EXPECT_GT(damping, 50) << "board " << b << ": damping frames after SIGINT (0.5 s at up to 500 Hz)";
+    ASSERT_GT(k, 0U);
+    EXPECT_EQ(frames[k - 1].kp_hip[0], 30.0F) << "board " << b << ": active before SIGINT";
   }
 }
 
