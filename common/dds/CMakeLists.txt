@@ -6,5 +6,5 @@ tvmpc_library(tvmpc_dds
 # JSON form of every message (probe, Python harnesses, launcher).
 tvmpc_library(tvmpc_dds_json SOURCES json_codec.cpp DEPS tvmpc_dds nlohmann_json::nlohmann_json)
 
-tvmpc_test(tvmpc_dds_test SOURCES dds_test.cpp DEPS tvmpc_dds LABELS unit TIMEOUT 60)
+tvmpc_test(tvmpc_dds_test SOURCES dds_test.cpp DEPS tvmpc_dds tvmpc_allocation_counter LABELS unit TIMEOUT 60)
 tvmpc_test(tvmpc_dds_json_test SOURCES json_codec_test.cpp DEPS tvmpc_dds_json LABELS unit TIMEOUT 60)

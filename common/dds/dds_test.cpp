@@ -9,27 +9,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
-#include <new>
 #include <string>
 #include <thread>
 
 #include "common/dds/dds.hpp"
-
-namespace {
-
-std::atomic<long> g_new_calls{0};
-
-}  // namespace
-
-// Counting allocator for the "no allocation in the loop" test (counts C++ allocations only;
-// Cyclone allocates through malloc internally, which this does not see).
-void* operator new(std::size_t size) {
-  g_new_calls.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "common/dds/domain_id.hpp"
+#include "common/service/allocation_counter.hpp"
 
 namespace tvmpc::dds {
 namespace {
@@ -38,8 +23,7 @@ using namespace std::chrono_literals;
 
 uint32_t UniqueDomain() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const size_t h = std::hash<std::string>{}(std::string(info->test_suite_name()) + info->name());
-  return 1 + static_cast<uint32_t>((h ^ static_cast<size_t>(getpid()) * 2654435761u) % 230);
+  return dds::UniqueDomainId(std::string(info->test_suite_name()) + "." + info->name());
 }
 
 class DdsTest : public ::testing::Test {
@@ -321,7 +305,7 @@ TEST_F(DdsTest, LoopCallsDoNotAllocate) {
   size_t tokens[2];
   ASSERT_TRUE(writer.Write(cmd));  // warm-up
   ASSERT_TRUE(reader.TakeLatest(&out[0]));
-  const long before = g_new_calls.load();
+  const int64_t before = tvmpc::testing::AllocationCount();
   size_t taken = 0;
   for (int i = 0; i < 200; ++i) {
     cmd.tick = static_cast<uint64_t>(i);
@@ -337,7 +321,7 @@ TEST_F(DdsTest, LoopCallsDoNotAllocate) {
     (void)reader.matched_writers();
     (void)reader.deadline_missed_count();
   }
-  EXPECT_EQ(g_new_calls.load() - before, 0);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 0);
   EXPECT_GE(taken, 190u);
 }
 

@@ -36,8 +36,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate", config.rate_hz, "Publish: samples per second when repeating")
       ->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--wait-readers", config.wait_readers,
-                 "Publish: wait for this many matched readers before writing (0 = don't)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+                 "Publish: wait for this many matched readers before writing (0 = don't; "
+                 "default 1 for one sample, 0 with --repeat > 1)")
+      ->check(CLI::NonNegativeNumber);
 
   const auto options = tvmpc::service::ParseOptions(
       argc, argv, "tvmpc_probe", "Print the samples of a tvmpc topic as JSON lines, or publish one",

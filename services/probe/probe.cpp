@@ -70,8 +70,9 @@ int Publish(const dds::Participant& participant, const ProbeConfig& config,
   dds::Writer<T> writer(participant, topic, qos);
   const double timeout_s = config.timeout_s > 0.0 ? config.timeout_s : kDefaultPublishTimeoutS;
   const auto timeout_ns = static_cast<int64_t>(timeout_s * 1e9);
-  if (config.wait_readers > 0 && !writer.WaitForReaders(config.wait_readers, timeout_ns)) {
-    err << "tvmpc_probe: timeout: " << writer.matched_readers() << " of " << config.wait_readers
+  const int wait_readers = config.wait_readers >= 0 ? config.wait_readers : (config.repeat == 1 ? 1 : 0);
+  if (wait_readers > 0 && !writer.WaitForReaders(wait_readers, timeout_ns)) {
+    err << "tvmpc_probe: timeout: " << writer.matched_readers() << " of " << wait_readers
         << " readers matched on " << name << " within " << timeout_s << " s\n";
     return 1;
   }

@@ -24,7 +24,9 @@ struct ProbeConfig {
   std::string json_text = "{}";
   int repeat = 1;            // samples to write
   double rate_hz = 10.0;     // between repeated samples
-  int wait_readers = 1;      // wait (up to timeout_s, default 5 s) for this many readers first
+  // Wait (up to timeout_s, default 5 s) for this many matched readers before writing;
+  // -1 = automatic: 1 for a single sample, 0 when repeating (a stream starts at once).
+  int wait_readers = -1;
 };
 
 // Subscribes and prints to `out`; diagnostics go to `err`.

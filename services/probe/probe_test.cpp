@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/dds/dds.hpp"
+#include "common/dds/domain_id.hpp"
 #include "common/dds/json_codec.hpp"
 #include "common/dds/message_fields.hpp"
 #include "common/dds/topic_dispatch.hpp"
@@ -35,8 +36,7 @@ const char* const kProbe = TVMPC_BINARY_DIR "/services/probe/tvmpc_probe";
 
 uint32_t UniqueDomain() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const size_t h = std::hash<std::string>{}(std::string(info->test_suite_name()) + info->name());
-  return 1 + static_cast<uint32_t>((h ^ static_cast<size_t>(getpid()) * 2654435761u) % 230);
+  return dds::UniqueDomainId(std::string(info->test_suite_name()) + "." + info->name());
 }
 
 // A child process with stdout/stderr captured; killed and reaped by the destructor.

@@ -1,0 +1,240 @@
+// Service skeleton: command-line parsing (flags, env defaults, errors, help), log line format,
+// loop statistics, shutdown signal, and the Diagnostics_ heartbeat over DDS (contents, rate,
+// no allocation in the per-loop calls).
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/dds/dds.hpp"
+#include "common/dds/domain_id.hpp"
+#include "common/service/allocation_counter.hpp"
+#include "common/service/clock.hpp"
+#include "common/service/heartbeat.hpp"
+#include "common/service/log.hpp"
+#include "common/service/loop_stats.hpp"
+#include "common/service/options.hpp"
+#include "common/service/shutdown_signal.hpp"
+
+namespace tvmpc::service {
+namespace {
+
+// argv for ParseOptions from a list of words (kept alive by the object).
+class Argv {
+ public:
+  explicit Argv(std::vector<std::string> words) : words_(std::move(words)) {
+    for (std::string& w : words_) pointers_.push_back(w.data());
+    pointers_.push_back(nullptr);
+  }
+  int argc() const { return static_cast<int>(words_.size()); }
+  char** argv() { return pointers_.data(); }
+
+ private:
+  std::vector<std::string> words_;
+  std::vector<char*> pointers_;
+};
+
+Options Parse(std::vector<std::string> words, CLI::App* extra = nullptr) {
+  words.insert(words.begin(), "svc");
+  Argv args(std::move(words));
+  return ParseOptions(args.argc(), args.argv(), "svc", "A test service", extra);
+}
+
+// Captures std::cout / std::cerr during a scope.
+class Capture {
+ public:
+  explicit Capture(std::ostream& stream) : stream_(stream), old_(stream.rdbuf(buffer_.rdbuf())) {}
+  ~Capture() { stream_.rdbuf(old_); }
+  std::string text() const { return buffer_.str(); }
+
+ private:
+  std::ostream& stream_;
+  std::stringstream buffer_;
+  std::streambuf* old_;
+};
+
+TEST(OptionsTest, DefaultsAndFlags) {
+  unsetenv("TVMPC_DOMAIN");
+  Options defaults = Parse({});
+  EXPECT_FALSE(defaults.exit_code);
+  EXPECT_EQ(defaults.robot, "mc");
+  EXPECT_EQ(defaults.domain, 0u);
+  EXPECT_EQ(defaults.log_level, LogLevel::kInfo);
+  EXPECT_TRUE(defaults.config_path.empty());
+  const std::string config = TVMPC_SOURCE_DIR "/configs/dds/loopback.xml";
+  Options set = Parse({"--robot", "r2", "--domain", "17", "--log-level", "warn", "--config", config});
+  EXPECT_FALSE(set.exit_code);
+  EXPECT_EQ(set.robot, "r2");
+  EXPECT_EQ(set.domain, 17u);
+  EXPECT_EQ(set.log_level, LogLevel::kWarn);
+  EXPECT_EQ(set.config_path, config);
+}
+
+TEST(OptionsTest, DomainFromEnvironment) {
+  setenv("TVMPC_DOMAIN", "42", 1);
+  EXPECT_EQ(Parse({}).domain, 42u);
+  EXPECT_EQ(Parse({"--domain", "3"}).domain, 3u);  // the flag wins
+  setenv("TVMPC_DOMAIN", "231", 1);
+  Capture err(std::cerr);
+  EXPECT_EQ(Parse({}).exit_code, 2);
+  EXPECT_NE(err.text().find("TVMPC_DOMAIN='231'"), std::string::npos) << err.text();
+  unsetenv("TVMPC_DOMAIN");
+}
+
+TEST(OptionsTest, BadArgumentsGiveOneErrorLineAndCode2) {
+  for (const std::vector<std::string>& words :
+       std::vector<std::vector<std::string>>{{"--domain", "231"}, {"--domain", "x"},
+                                             {"--log-level", "loud"}, {"--bogus"},
+                                             {"--config", "/no/such/file.yaml"},
+                                             {"--robot", "a/b"}}) {
+    Capture err(std::cerr);
+    const Options options = Parse(words);
+    EXPECT_EQ(options.exit_code, 2) << words[0];
+    const std::string text = err.text();
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    EXPECT_EQ(text.rfind("svc: error: ", 0), 0u) << text;
+  }
+}
+
+TEST(OptionsTest, HelpListsEveryFlagIncludingExtras) {
+  CLI::App app;
+  double rate = 1.0;
+  app.add_option("--rate-hz", rate, "Loop rate");
+  Capture out(std::cout);
+  const Options options = Parse({"--help"}, &app);
+  EXPECT_EQ(options.exit_code, 0);
+  for (const char* flag : {"--help", "--config", "--robot", "--domain", "--log-level", "--rate-hz",
+                           "CYCLONEDDS_URI", "TVMPC_DOMAIN"}) {
+    EXPECT_NE(out.text().find(flag), std::string::npos) << flag;
+  }
+  CLI::App app2;
+  app2.add_option("--rate-hz", rate, "Loop rate");
+  EXPECT_FALSE(Parse({"--rate-hz", "250"}, &app2).exit_code);
+  EXPECT_EQ(rate, 250.0);
+}
+
+TEST(OptionsTest, DefaultDdsConfigPointsAtLoopbackXml) {
+  setenv("CYCLONEDDS_URI", "file:///custom.xml", 1);
+  EXPECT_EQ(SetDefaultDdsConfig(), "file:///custom.xml");
+  unsetenv("CYCLONEDDS_URI");
+  const std::string uri = SetDefaultDdsConfig();
+  ASSERT_EQ(uri.rfind("file://", 0), 0u) << uri;
+  EXPECT_EQ(access(uri.substr(7).c_str(), R_OK), 0) << uri;
+  EXPECT_NE(uri.find("configs/dds/loopback.xml"), std::string::npos);
+  EXPECT_EQ(std::string(std::getenv("CYCLONEDDS_URI")), uri);
+}
+
+TEST(LogTest, LineFormat) {
+  const Logger logger("wbc", LogLevel::kInfo);
+  // 2026-12-13T02:55:14.123Z
+  const long long wall_ns = 1797130514LL * 1'000'000'000 + 123'456'789;
+  EXPECT_EQ(logger.Format(LogLevel::kWarn, "plan stale",
+                          {{"age_ms", 41.5}, {"tick", 1200ull}, {"why", "no plan yet"},
+                           {"ok", false}},
+                          wall_ns),
+            "2026-12-13T02:55:14.123Z wbc WARN plan stale age_ms=41.5 tick=1200 "
+            "why=\"no plan yet\" ok=false");
+  EXPECT_FALSE(logger.enabled(LogLevel::kDebug));
+  EXPECT_TRUE(logger.enabled(LogLevel::kError));
+  LogLevel level = LogLevel::kInfo;
+  EXPECT_TRUE(ParseLogLevel("debug", &level));
+  EXPECT_EQ(level, LogLevel::kDebug);
+  EXPECT_FALSE(ParseLogLevel("Debug", &level));
+}
+
+TEST(LoopStatsTest, WindowStatistics) {
+  LoopStats stats(100.0);
+  stats.Snapshot(1'000'000'000);
+  for (double us : {50.0, 150.0, 100.0, 300.0}) stats.Record(us);
+  stats.CountOverrun();
+  const LoopStatsSnapshot s = stats.Snapshot(1'500'000'000);  // 4 loops in 0.5 s
+  EXPECT_DOUBLE_EQ(s.rate_hz, 8.0);
+  EXPECT_DOUBLE_EQ(s.mean_us, 150.0);
+  EXPECT_DOUBLE_EQ(s.max_us, 300.0);
+  EXPECT_EQ(s.samples, 4u);
+  EXPECT_EQ(s.overruns, 3u);  // 150 and 300 over budget, plus one counted explicitly
+  const LoopStatsSnapshot empty = stats.Snapshot(2'000'000'000);
+  EXPECT_EQ(empty.samples, 0u);
+  EXPECT_EQ(empty.rate_hz, 0.0);
+  EXPECT_EQ(empty.overruns, 3u);
+}
+
+TEST(ShutdownSignalTest, SigtermSetsTheFlag) {
+  ShutdownSignal shutdown;
+  EXPECT_FALSE(shutdown.requested());
+  const int64_t start = MonotonicNs();
+  EXPECT_FALSE(shutdown.SleepFor(0.05));
+  EXPECT_GE(MonotonicNs() - start, 45'000'000);
+  ASSERT_EQ(raise(SIGTERM), 0);  // would kill the test binary without the handler
+  EXPECT_TRUE(shutdown.requested());
+  EXPECT_EQ(shutdown.signal_number(), SIGTERM);
+  EXPECT_TRUE(ShutdownSignal().requested());  // process-wide
+  EXPECT_TRUE(shutdown.SleepFor(10.0));       // returns at once
+}
+
+uint32_t UniqueDomain() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return dds::UniqueDomainId(std::string(info->test_suite_name()) + "." + info->name());
+}
+
+TEST(AllocationCounterTest, CountsEveryOperatorNew) {
+  const int64_t before = tvmpc::testing::AllocationCount();
+  auto one = std::make_unique<int>(1);
+  std::vector<double> many(100);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 2);
+}
+
+TEST(HeartbeatTest, PublishesStateStatisticsAndCountersPeriodically) {
+  setenv("CYCLONEDDS_URI", "file://" TVMPC_SOURCE_DIR "/configs/dds/loopback.xml", 1);
+  dds::Participant participant(UniqueDomain());
+  dds::Topic<msg::Diagnostics> topic(participant, msg::TopicName("hb", msg::topic::kDiagnostics));
+  dds::Reader<msg::Diagnostics> reader(participant, topic,
+                                       dds::TopicQos(msg::topic::kDiagnostics, false, false));
+  Heartbeat heartbeat(participant, "hb", "wbc", 0.1, 500.0);
+  ASSERT_TRUE(reader.WaitForWriters(1, DDS_SECS(5)));
+  heartbeat.SetState(msg::Lifecycle::kActive);
+  heartbeat.SetCounter(3, -7);
+  heartbeat.SetCounter(8, 99);  // ignored
+  heartbeat.SetError("plan stale");
+  heartbeat.SetTick(1234);
+  const int64_t before = tvmpc::testing::AllocationCount();
+  const int64_t start = MonotonicNs();
+  int published = 0;
+  while (MonotonicNs() - start < 350'000'000) {
+    heartbeat.RecordLoopTime(400.0);
+    heartbeat.RecordLoopTime(600.0);  // over the 500 us budget
+    published += heartbeat.Update() ? 1 : 0;
+    usleep(2000);
+  }
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 0);
+  EXPECT_EQ(published, 3);  // at 0.1, 0.2, 0.3 s
+  ASSERT_TRUE(reader.WaitForData(DDS_SECS(2)));
+  msg::Diagnostics samples[8] = {};
+  const size_t n = reader.TakeAll(samples, 8);
+  ASSERT_EQ(n, 3u);
+  const msg::Diagnostics& d = samples[2];
+  EXPECT_STREQ(d.service_name, "wbc");
+  EXPECT_EQ(d.pid, static_cast<int32_t>(getpid()));
+  EXPECT_EQ(d.lifecycle_state, msg::ToU8(msg::Lifecycle::kActive));
+  EXPECT_EQ(d.counters[3], -7);
+  EXPECT_STREQ(d.last_error, "plan stale");
+  EXPECT_EQ(d.tick, 1234u);
+  EXPECT_DOUBLE_EQ(d.loop_time_mean_us, 500.0);
+  EXPECT_DOUBLE_EQ(d.loop_time_max_us, 600.0);
+  EXPECT_GT(d.overruns, samples[0].overruns);
+  EXPECT_GT(d.loop_rate_hz, 200.0);  // two loops per ~2.1 ms iteration, loosely
+  EXPECT_GT(d.stamp_ns, samples[1].stamp_ns);
+  EXPECT_THROW(Heartbeat(participant, "hb", "x", 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tvmpc::service
