@@ -8,3 +8,10 @@ tvmpc_library(tvmpc_dds_json SOURCES json_codec.cpp DEPS tvmpc_dds nlohmann_json
 
 tvmpc_test(tvmpc_dds_test SOURCES dds_test.cpp DEPS tvmpc_dds tvmpc_allocation_counter LABELS unit TIMEOUT 60)
 tvmpc_test(tvmpc_dds_json_test SOURCES json_codec_test.cpp DEPS tvmpc_dds_json LABELS unit TIMEOUT 60)
+
+if(TVMPC_BUILD_BENCHMARKS)
+  add_executable(tvmpc_dds_bench dds_bench.cpp)
+  target_link_libraries(tvmpc_dds_bench PRIVATE tvmpc_dds_json benchmark::benchmark)
+  target_compile_definitions(tvmpc_dds_bench PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tvmpc_warnings(tvmpc_dds_bench)
+endif()
