@@ -17,7 +17,7 @@ struct KktResiduals {
 };
 
 // Residuals of (x, y, z). A multiplier pushing on a side with no bound (±kInfinity) counts fully
-// as a sign violation in `dual`. `scratch` needs at least n entries (its first n are
+// as a sign violation in `dual`. `scratch` needs at least n + m entries (its first n + m are
 // overwritten); with it the function does not allocate. Sizes must match the problem (checked
 // with eigen_assert only).
 KktResiduals ComputeKktResiduals(const Problem& problem, const Eigen::VectorXd& x,

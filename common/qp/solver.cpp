@@ -28,6 +28,8 @@ constexpr double kSingularPivot = 1e-12;
 // Proximal weight (relative to max diag(H)) of the outer iterations for semidefinite H.
 constexpr double kProximalWeight = 1e-6;
 constexpr int kMaxProximalIterations = 400;
+// Second Gram–Schmidt pass when ‖w‖² < this · ‖v‖² ("twice is enough" with η² = 1/2).
+constexpr double kReorthogonalize = 0.5;
 
 // Encoding of a constraint side in the active set and in the warm start vectors.
 constexpr int kLower = -1;
@@ -71,7 +73,10 @@ struct Solver::Impl {
   Status Solve(const Problem& problem, const WarmStart* warm, Result* result);
 
   // --- setup of one solve ---
+  // Sizes, bounds, finiteness of H and g, symmetry of H, warm-start vectors.
   bool Validate(const Problem& problem, const WarmStart* warm) const;
+  // Eliminates fixed variables and builds the sparse rows; kInvalidInput for non-finite A,
+  // kInfeasible for a row without free variables outside its bounds, else kOptimal.
   Status Reduce(const Problem& problem);
   bool Factorize(const Problem& problem, double shift);
 
@@ -131,7 +136,8 @@ struct Solver::Impl {
   Eigen::VectorXi bound_state, row_state;  // current side of each bound/row (0 = inactive)
 
   // Scratch.
-  Eigen::VectorXd x, v, w, z, d1, r, gt, bq, cq, x_prev, delta_prev, full_x, kkt_scratch;
+  Eigen::VectorXd x, v, w, z, d1, r, gt, bq, cq, x_prev, delta_prev;
+  Eigen::VectorXd kkt_scratch;  // max_n + max_m
 
   WarmStart active_set;  // filled by Solver::active_set() from bound_state/row_state
   Eigen::VectorXi last_bound_state, last_row_state;
@@ -161,10 +167,10 @@ Solver::Impl::Impl(int max_n_in, int max_m_in, const Settings& settings_in)
   u.resize(max_n);
   bound_state.resize(max_n);
   row_state.resize(max_m);
-  for (Eigen::VectorXd* vec : {&x, &v, &w, &z, &d1, &r, &gt, &bq, &cq, &x_prev, &delta_prev,
-                               &full_x, &kkt_scratch}) {
+  for (Eigen::VectorXd* vec : {&x, &v, &w, &z, &d1, &r, &gt, &bq, &cq, &x_prev, &delta_prev}) {
     vec->setZero(max_n);
   }
+  kkt_scratch.setZero(max_n + max_m);
   last_bound_state.setZero(max_n);
   last_row_state.setZero(max_m);
 }
@@ -178,7 +184,7 @@ bool Solver::Impl::Validate(const Problem& p, const WarmStart* warm) const {
   if (p.lbA.size() != pm || p.ubA.size() != pm || p.lb.size() != pn || p.ub.size() != pn) {
     return false;
   }
-  if (!AllFinite(p.H) || !AllFinite(p.g) || !AllFinite(p.A)) return false;
+  if (!AllFinite(p.g)) return false;  // A is checked while Reduce() reads it
   if (AnyNaN(p.lb) || AnyNaN(p.ub) || AnyNaN(p.lbA) || AnyNaN(p.ubA)) return false;
   for (Eigen::Index j = 0; j < pn; ++j) {
     if (p.lb(j) > p.ub(j) || p.lb(j) >= kInfinity || p.ub(j) <= -kInfinity) return false;
@@ -186,11 +192,18 @@ bool Solver::Impl::Validate(const Problem& p, const WarmStart* warm) const {
   for (Eigen::Index i = 0; i < pm; ++i) {
     if (p.lbA(i) > p.ubA(i) || p.lbA(i) >= kInfinity || p.ubA(i) <= -kInfinity) return false;
   }
-  // Symmetry of H, relative to its largest entry.
-  if (pn > 0) {
-    const double scale = std::max(1.0, p.H.cwiseAbs().maxCoeff());
-    if (((p.H - p.H.transpose()).array().abs() > 1e-9 * scale).any()) return false;
+  // H finite and symmetric (relative to its largest entry), in one pass over the lower triangle.
+  double zero_or_nan = 0.0, max_abs = 0.0, max_asym = 0.0;
+  for (Eigen::Index j = 0; j < pn; ++j) {
+    for (Eigen::Index i = j; i < pn; ++i) {
+      const double lower = p.H(i, j);
+      const double upper = p.H(j, i);
+      zero_or_nan += lower * 0.0 + upper * 0.0;
+      max_abs = std::max(max_abs, std::abs(lower));
+      max_asym = std::max(max_asym, std::abs(lower - upper));
+    }
   }
+  if (!std::isfinite(zero_or_nan) || max_asym > 1e-9 * std::max(1.0, max_abs)) return false;
   if (warm != nullptr) {
     const bool empty = warm->bounds_active.size() == 0 && warm->rows_active.size() == 0;
     if (!empty) {
@@ -240,9 +253,11 @@ Status Solver::Impl::Reduce(const Problem& p) {
     row_lb(i) = p.lbA(i);
     row_ub(i) = p.ubA(i);
   }
+  double zero_or_nan = 0.0;  // finiteness of A: x·0 is NaN for ±inf and NaN
   for (int j = 0; j < n; ++j) {
     const int a = reduced_of(j);
     const double* col = p.A.data() + static_cast<Eigen::Index>(j) * m;
+    for (int i = 0; i < m; ++i) zero_or_nan += col[i] * 0.0;
     if (a < 0) {
       const double xj = p.lb(j);
       if (xj == 0.0) continue;
@@ -272,6 +287,7 @@ Status Solver::Impl::Reduce(const Problem& p) {
     }
     for (; i < m; ++i) emit(i);
   }
+  if (!std::isfinite(zero_or_nan)) return Status::kInvalidInput;
   // Compact the slots into consecutive storage.
   int offset = 0;
   for (int i = 0; i < m; ++i) {
@@ -373,7 +389,7 @@ double Solver::Impl::Project() {
   const double v2 = vv.squaredNorm();
   double w2 = ww.squaredNorm();
   // Second Gram–Schmidt pass when cancellation was significant ("twice is enough").
-  if (w2 < 0.5 * v2) {
+  if (w2 < kReorthogonalize * v2) {
     auto cc = cq.head(q);
     cc.noalias() = Q.transpose() * ww;
     ww.noalias() -= Q * cc;
@@ -633,18 +649,16 @@ Status Solver::Impl::RunProximal(const Problem& p, int* iterations) {
 
 Status Solver::Impl::Solve(const Problem& problem, const WarmStart* warm, Result* result) {
   int iterations = 0;
-  if (!Validate(problem, warm)) {
-    n = 0;
-    m = 0;
-    nr = 0;
-    q = 0;
+  q = 0;
+  Status status = Validate(problem, warm) ? Reduce(problem) : Status::kInvalidInput;
+  if (status == Status::kInvalidInput) {
+    // Nothing of the result is written but its status; no active set is reported.
+    n = m = nr = 0;
+    last_n = last_m = 0;
     result->status = Status::kInvalidInput;
     result->iterations = 0;
-    last_n = last_m = 0;
     return Status::kInvalidInput;
   }
-  Status status = Reduce(problem);
-  q = 0;
   if (status != Status::kOptimal) {
     WriteResult(problem, status, iterations, result);
     return status;

@@ -121,11 +121,11 @@ int main(int argc, char** argv) {
     const Stats c = Summarize(cold), w = Summarize(warm);
     const Stats sc = Summarize(seq_cold), sw = Summarize(seq_warm);
     if (csv) {
-      std::printf("%s,%d,%d,%s,%.15g,%.3g,%d,%.1f,%.1f\n", BaseName(file).c_str(), n, m,
+      std::printf("%s,%d,%d,%s,%.16g,%.3g,%d,%.1f,%.1f\n", BaseName(file).c_str(), n, m,
                   tvmpc::qp::ToString(cold_result.status), cold_result.objective,
                   cold_result.primal_residual, cold_result.iterations, c.median_us, w.median_us);
     } else {
-      std::printf("%-26s %4d %4d %-8s %22.15g %9.2g %5d | %8.1f %8.1f %9.1f | %8.1f %8.1f "
+      std::printf("%-26s %4d %4d %-8s %22.16g %9.2g %5d | %8.1f %8.1f %9.1f | %8.1f %8.1f "
                   "%9.1f | %8.1f %8.1f %5.1f\n",
                   BaseName(file).c_str(), n, m, tvmpc::qp::ToString(cold_result.status),
                   cold_result.objective, cold_result.primal_residual, cold_result.iterations,

@@ -77,6 +77,34 @@ TEST(QpSolver, FixedVariablesAreEliminated) {
   }
 }
 
+TEST(QpSolver, AllVariablesFixedAndNoRows) {
+  Problem p;
+  p.Resize(3, 1);
+  p.H.setIdentity();
+  p.g << 1, 2, 3;
+  p.lb << 1, 2, 3;
+  p.ub = p.lb;
+  p.A << 1, 1, 1;
+  p.lbA << 0;
+  const Result result = SolveChecked(p);
+  ExpectKkt(p, result, "all fixed");
+  EXPECT_EQ(result.x, p.lb);
+  p.lbA << 7;  // 1 + 2 + 3 = 6 < 7: a row with no free variable that cannot hold
+  SolveChecked(p, Status::kInfeasible);
+
+  Problem unconstrained;
+  unconstrained.H = 2.0 * Eigen::MatrixXd::Identity(2, 2);
+  unconstrained.g = Eigen::Vector2d(2.0, -4.0);
+  unconstrained.lb = Eigen::Vector2d::Constant(-kInfinity);
+  unconstrained.ub = Eigen::Vector2d::Constant(kInfinity);
+  unconstrained.lbA.resize(0);
+  unconstrained.ubA.resize(0);  // A left 0×0: no rows
+  const Result free_result = SolveChecked(unconstrained);
+  ExpectKkt(unconstrained, free_result, "no rows");
+  EXPECT_NEAR(free_result.x(0), -1.0, 1e-14);
+  EXPECT_NEAR(free_result.x(1), 2.0, 1e-14);
+}
+
 TEST(QpSolver, DegenerateProblemsSatisfyKkt) {
   std::mt19937 rng(4242);
   for (int trial = 0; trial < 8; ++trial) {
