@@ -8,3 +8,7 @@ if(NOT TARGET convex_mpc_tests AND EXISTS ${PROJECT_SOURCE_DIR}/common/mpc/tests
             ${PROJECT_SOURCE_DIR}/common/mpc/tests/test_support.cpp
     DEPS tvmpc_mpc LABELS unit TIMEOUT 60)
 endif()
+
+# Core (no DDS): config, gait → heuristic → planner → plan.
+tvmpc_library(tvmpc_planner_core SOURCES planner_config.cpp planner_core.cpp DEPS tvmpc_gait tvmpc_mpc tvmpc_config)
+tvmpc_test(planner_tests SOURCES tests/planner_core_test.cpp DEPS tvmpc_planner_core LABELS unit TIMEOUT 60)

@@ -1,0 +1,256 @@
+// Planner core on synthetic inputs: config loading and its errors, plan ticks, plan content (tick tag, contact
+// schedule, forces only on stance feet), the degraded paths (invalid body state, failed solve), gait changes and
+// leaps through the command, and both planners.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "common/config/yaml_config.hpp"
+#include "services/mpc_planner/planner_config.hpp"
+#include "services/mpc_planner/planner_core.hpp"
+
+namespace tvmpc::planner {
+namespace {
+
+std::string ConfigText(const std::string& planner, const std::string& extra = "") {
+  return "planner: " + planner + "\nhorizon: 10\nmpc_period_ticks: 13\ncontrol_rate_hz: 500\n" + extra;
+}
+
+PlannerConfig Load(const std::string& text) { return LoadPlannerConfig(config::Node::FromString(text, "test.yaml")); }
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    Load(text);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Inputs StandingInputs(std::uint64_t tick) {
+  Inputs in;
+  in.tick = tick;
+  in.body.valid = true;
+  in.body.tick = tick;
+  in.body.stamp_ns = tick * 2'000'000;
+  in.body.state.position_world = Eigen::Vector3d(0, 0, 0.29);
+  const double x[4] = {0.19, 0.19, -0.19, -0.19}, y[4] = {-0.11, 0.11, -0.11, 0.11};
+  for (int leg = 0; leg < 4; ++leg) in.body.foot_position_world[static_cast<size_t>(leg)] = Eigen::Vector3d(x[leg], y[leg], 0);
+  return in;
+}
+
+TEST(PlannerConfig, LoadsTheShippedFileAndDerivesDt) {
+  const PlannerConfig c = LoadPlannerConfigFile(std::string(TVMPC_SOURCE_DIR) + "/configs/mpc_planner.yaml");
+  EXPECT_EQ(c.planner, PlannerChoice::kTvMpc);
+  EXPECT_NEAR(c.dt_s(), 0.026, 1e-12);
+  EXPECT_EQ(c.tv_mpc.horizon, 10);
+  EXPECT_NEAR(c.tv_mpc.dt_s, 0.026, 1e-12);
+  EXPECT_EQ(c.convex_mpc.horizon, 10);
+  EXPECT_NEAR(c.convex_mpc.state_weights(5), 50.0, 1e-12);
+  EXPECT_NEAR(c.convex_mpc.body.mass_kg, c.tv_mpc.body.mass_kg, 1e-12);
+}
+
+TEST(PlannerConfig, ErrorsNameFileAndKey) {
+  std::string e = ErrorOf(ConfigText("tv_mpc", "initial_gait: canter\n"));
+  EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("initial_gait"), std::string::npos) << e;
+  e = ErrorOf("planner: tv_mpc\nhorizon: 1\n");
+  EXPECT_NE(e.find("horizon"), std::string::npos) << e;
+  e = ErrorOf(ConfigText("tv_mpc", "friction_mu: 0\n"));
+  EXPECT_NE(e.find("friction_mu"), std::string::npos) << e;
+  e = ErrorOf(ConfigText("simplex"));
+  EXPECT_NE(e.find("planner"), std::string::npos) << e;
+  e = ErrorOf(ConfigText("tv_mpc", "tv_mpc:\n  horizon: 12\n"));
+  EXPECT_NE(e.find("tv_mpc.horizon"), std::string::npos) << e;
+  e = ErrorOf(ConfigText("tv_mpc", "swing_hieght_m: 0.1\n"));
+  EXPECT_NE(e.find("swing_hieght_m"), std::string::npos) << e;
+  e = ErrorOf(ConfigText("convex_mpc", "convex_mpc:\n  state_weights: [1, 2]\n"));
+  EXPECT_NE(e.find("convex_mpc.state_weights"), std::string::npos) << e;
+}
+
+class PlannerCoreBoth : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlannerCoreBoth, PlansOnPlanTicksTaggedWithTheTick) {
+  PlannerCore core(Load(ConfigText(GetParam())));
+  Outputs out;
+  int plans = 0;
+  for (std::uint64_t tick = 1; tick <= 60; ++tick) {
+    core.Step(StandingInputs(tick), &out);
+    if (tick % 13 == 0) {
+      ASSERT_TRUE(out.plan_ready) << tick;
+      EXPECT_EQ(out.plan.tick, tick);
+      EXPECT_EQ(out.plan.stamp_ns, tick * 2'000'000);
+      EXPECT_FALSE(out.plan.degraded);
+      EXPECT_EQ(out.plan.horizon, 10);
+      EXPECT_NEAR(out.plan.dt_s, 0.026, 1e-12);
+      // Standing still: all feet in stance, the weight shared, forces inside the pyramid.
+      double fz = 0;
+      for (int leg = 0; leg < 4; ++leg) {
+        EXPECT_TRUE(out.plan.contact[0][static_cast<size_t>(leg)]);
+        const Eigen::Vector3d f = out.plan.forces[0].segment<3>(3 * leg);
+        EXPECT_LE(f.head<2>().norm(), 0.4 * std::sqrt(2.0) * f.z() + 1e-6);
+        fz += f.z();
+      }
+      EXPECT_NEAR(fz, 9.0 * 9.81, 0.15 * 9.0 * 9.81);  // the weight, plus the baseline's end-of-horizon push
+      ++plans;
+    } else {
+      EXPECT_FALSE(out.plan_ready) << tick;
+    }
+  }
+  EXPECT_EQ(plans, 4);
+  EXPECT_EQ(core.degraded_count(), 0);
+}
+
+TEST_P(PlannerCoreBoth, TrotCommandGivesSwingFeetNoForce) {
+  PlannerCore core(Load(ConfigText(GetParam())));
+  Outputs out;
+  for (std::uint64_t k = 1; k <= 8; ++k) {
+    Inputs in = StandingInputs(13 * k);
+    in.command.valid = true;
+    in.command.sequence = 1;
+    in.command.mode = CommandMode::kLocomotion;
+    in.command.gait = gait::GaitType::kTrot;
+    in.command.velocity_body = Eigen::Vector3d(0.3, 0, 0);
+    core.Step(in, &out);
+    ASSERT_TRUE(out.plan_ready);
+  }
+  EXPECT_EQ(core.scheduler()->GaitAt(8 * 0.026 + 1e-6), gait::GaitType::kTrot);
+  int swing_steps = 0;
+  for (int k = 0; k < out.plan.horizon; ++k) {
+    for (int leg = 0; leg < 4; ++leg) {
+      if (out.plan.contact[static_cast<size_t>(k)][static_cast<size_t>(leg)]) continue;
+      ++swing_steps;
+      EXPECT_EQ(out.plan.forces[static_cast<size_t>(k)].segment<3>(3 * leg), Eigen::Vector3d::Zero());
+    }
+  }
+  EXPECT_EQ(swing_steps, 20) << "trot: two legs in swing at every step";
+  // A swinging leg's foothold lies ahead of its hip (positive commanded velocity).
+  for (int leg = 0; leg < 4; ++leg) {
+    if (out.plan.in_swing[static_cast<size_t>(leg)]) {
+      EXPECT_GT(out.plan.footholds[static_cast<size_t>(leg)].x() * (leg < 2 ? 1 : -1), leg < 2 ? 0.19 : -0.19);
+      EXPECT_GT(out.plan.swing_duration_s[static_cast<size_t>(leg)], 0.0);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, PlannerCoreBoth, ::testing::Values("tv_mpc", "convex_mpc"));
+
+TEST(PlannerCore, InvalidBodyStatePublishesShiftedPreviousPlanDegraded) {
+  PlannerCore core(Load(ConfigText("convex_mpc")));
+  Outputs out;
+  Inputs in = StandingInputs(13);
+  in.body.state.velocity_world = Eigen::Vector3d(0.2, 0, -0.1);  // a non-constant plan, to see the shift
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  const Plan good = out.plan;
+  Inputs bad = StandingInputs(26);
+  bad.body.state.position_world.x() = std::nan("");
+  core.Step(bad, &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_TRUE(out.plan.degraded);
+  EXPECT_EQ(out.plan.tick, 26u);
+  for (int k = 0; k + 1 < good.horizon; ++k) {
+    EXPECT_EQ(out.plan.forces[static_cast<size_t>(k)], good.forces[static_cast<size_t>(k + 1)]) << k;
+  }
+  EXPECT_EQ(out.plan.forces[9], good.forces[9]) << "the tail repeats the last step";
+  EXPECT_EQ(out.plan.predicted[0], good.predicted[1]);
+  EXPECT_TRUE(out.plan.predicted[10].allFinite());
+  // Two MPC steps later (a missed tick in between): shifted by two more.
+  bad.tick = bad.body.tick = 52;
+  core.Step(bad, &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_EQ(out.plan.forces[0], good.forces[3]);
+  EXPECT_EQ(core.degraded_count(), 2);
+}
+
+TEST(PlannerCore, NoPlanBeforeAnyGoodOne) {
+  PlannerCore core(Load(ConfigText("tv_mpc")));
+  Outputs out;
+  Inputs in = StandingInputs(13);
+  in.body.valid = false;
+  core.Step(in, &out);
+  EXPECT_FALSE(out.plan_ready);
+  EXPECT_FALSE(out.solved);
+}
+
+TEST(PlannerCore, FailedSolvePublishesShiftedPlan) {
+  // One QP iteration is enough while no friction constraint is active (level standing), not once the terrain's μ
+  // is tiny: that solve stops at the iteration limit and must not be published.
+  PlannerCore core(Load(ConfigText("convex_mpc", "convex_mpc:\n  qp_max_iterations: 1\n")));
+  Outputs out;
+  core.Step(StandingInputs(13), &out);
+  ASSERT_TRUE(out.plan_ready);
+  ASSERT_FALSE(out.plan.degraded);
+  const Plan good = out.plan;
+  Inputs in = StandingInputs(26);
+  in.body.state.velocity_world = Eigen::Vector3d(0.3, -0.2, 0);
+  in.terrain.valid = true;
+  for (auto& p : in.terrain.leg_planes) p.mu = 0.001;
+  core.Step(in, &out);
+  ASSERT_TRUE(out.solved);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_TRUE(out.plan.degraded);
+  EXPECT_EQ(out.plan.status, static_cast<int>(mpc::PlannerStatus::kQpFailed));
+  EXPECT_EQ(out.plan.tick, 26u);
+  EXPECT_EQ(out.plan.forces[0], good.forces[1]);
+  // A non-unit quaternion is rejected before any solve: shifted again.
+  in = StandingInputs(39);
+  in.body.state.orientation.coeffs() *= 2.0;
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_FALSE(out.solved);
+  EXPECT_TRUE(out.plan.degraded);
+  EXPECT_EQ(out.plan.forces[0], good.forces[2]);
+}
+
+TEST(PlannerCore, LateSolveIsDegraded) {
+  PlannerCore core(Load(ConfigText("tv_mpc", "late_solve_ms: 0.000001\n")));
+  Outputs out;
+  core.Step(StandingInputs(13), &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_TRUE(out.plan.degraded) << "late, nothing older: the late plan itself, flagged";
+  EXPECT_EQ(out.plan.status, 0);
+  core.Step(StandingInputs(26), &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_TRUE(out.plan.degraded);
+  EXPECT_EQ(out.plan.tick, 26u);
+}
+
+TEST(PlannerCore, LeapCommandSchedulesFlightAndRestarts) {
+  PlannerCore core(Load(ConfigText("tv_mpc")));
+  Outputs out;
+  Inputs in = StandingInputs(13);
+  in.command.valid = true;
+  in.command.sequence = 5;
+  in.command.mode = CommandMode::kLeap;
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  in = StandingInputs(26);
+  in.command.valid = true;
+  in.command.sequence = 6;
+  in.command.mode = CommandMode::kLeap;
+  in.command.leap.trigger = true;
+  in.command.leap.lift_off_after_s = 0.104;
+  in.command.leap.land_after_s = 0.26;
+  in.command.leap.target_position = Eigen::Vector3d(0.3, 0, 0.29);
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_FALSE(out.leap_rejected);
+  // Hold for 4 steps, flight for 6, then landing.
+  for (int k = 0; k < 10; ++k) {
+    for (int leg = 0; leg < 4; ++leg) EXPECT_EQ(out.plan.contact[static_cast<size_t>(k)][static_cast<size_t>(leg)], k < 4) << k;
+  }
+  for (int k = 4; k < 10; ++k) EXPECT_EQ(out.plan.forces[static_cast<size_t>(k)], mpc::Input::Zero());
+  // Push-off: the hold forces accelerate the body forwards.
+  double fx = 0;
+  for (int leg = 0; leg < 4; ++leg) fx += out.plan.forces[0](3 * leg);
+  EXPECT_GT(fx, 1.0);
+  // The same trigger (same sequence) is not taken twice.
+  in.tick = in.body.tick = 39;
+  core.Step(in, &out);
+  EXPECT_FALSE(out.leap_rejected);
+}
+
+}  // namespace
+}  // namespace tvmpc::planner
