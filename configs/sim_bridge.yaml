@@ -5,7 +5,7 @@ gravity_m_s2: 9.81
 noise_seed: 1
 
 time:
-  mode: lockstep               # lockstep | realtime
+  mode: realtime               # realtime | lockstep (--lockstep / --realtime override)
   tick_s: 0.002                # 0.002 (500 Hz) or 0.001 (1 kHz)
   lockstep_timeout_s: 5.0      # wall time to wait for the low_cmd of a tick
   on_lockstep_timeout: exit    # exit (non-zero status) | damping (keep running, motors damped)
@@ -14,6 +14,8 @@ integrator:
   method: cpodes               # cpodes (BDF, implicit) | runge_kutta_merson (explicit)
   accuracy: 1.0e-3
   max_step_s: 0.0              # 0 = only bounded by the tick
+  initial_step_s: 0.0          # first step after a restart; 0 = integrator's own guess
+  restart_on_command: false    # true: restart CPodes at every command change (~2.7x slower, see docs)
 
 motor:
   torque_limit_nm: [17.0, 17.0, 26.0]    # ab/ad, hip, knee (interface-board caps)
@@ -24,6 +26,12 @@ motor:
   damping_kd_nm_s_rad: 1.0     # damping mode (no command / stale command / mode 0)
   command_timeout_s: 0.1       # sim time after the last accepted low_cmd before damping mode
   coulomb_velocity_scale_rad_s: 0.1   # tanh smoothing of the URDF dry friction
+
+rotors:                        # motor rotors geared to the joints: reflected inertia gr^2 * I_spin
+  enabled: false               # true = more faithful, ~10x slower (12 gear constraints), see docs/simulator.md
+  gear_ratio: [6.0, 6.0, 9.33] # ab/ad, hip, knee
+  spin_inertia_kg_m2: 6.3e-5
+  transverse_inertia_kg_m2: 3.3e-5
 
 contact:
   stiffness_n_per_m1_5: 1.0e6          # Hunt-Crossley k: ~0.8 mm per foot when standing

@@ -65,6 +65,8 @@ SimConfig LoadSimConfig(const std::string& path) {
                  {"runge_kutta_merson", IntegratorMethod::kRungeKuttaMerson}});
   c.integrator.accuracy = Positive(integ, "accuracy");
   c.integrator.max_step_s = NonNegative(integ, "max_step_s");
+  c.integrator.initial_step_s = NonNegative(integ, "initial_step_s");
+  c.integrator.restart_on_command = integ.Get<bool>("restart_on_command");
 
   const config::Node motor = root.Child("motor");
   c.motor.torque_limit_nm = PerLeg(motor, "torque_limit_nm");
@@ -75,6 +77,13 @@ SimConfig LoadSimConfig(const std::string& path) {
   c.motor.damping_kd = NonNegative(motor, "damping_kd_nm_s_rad");
   c.command_timeout_s = Positive(motor, "command_timeout_s");
   c.motor.coulomb_velocity_scale_rad_s = Positive(motor, "coulomb_velocity_scale_rad_s");
+
+  const config::Node rotors = root.Child("rotors");
+  c.rotors.enabled = rotors.Get<bool>("enabled");
+  c.rotors.gear_ratio = Vec3(rotors, "gear_ratio");
+  rotors.Check(c.rotors.gear_ratio.minCoeff() > 0.0, "gear_ratio", "three positive ratios (ab/ad, hip, knee)");
+  c.rotors.spin_inertia_kg_m2 = Positive(rotors, "spin_inertia_kg_m2");
+  c.rotors.transverse_inertia_kg_m2 = Positive(rotors, "transverse_inertia_kg_m2");
 
   const config::Node contact = root.Child("contact");
   c.contact.stiffness_n_per_m1_5 = Positive(contact, "stiffness_n_per_m1_5");

@@ -28,6 +28,8 @@ struct IntegratorConfig {
   IntegratorMethod method = IntegratorMethod::kCpodes;
   double accuracy = 1e-3;               // relative accuracy of the variable-step integrator
   double max_step_s = 0.0;              // 0 = no limit below the tick
+  double initial_step_s = 0.0;          // first step after a (re)start; 0 = integrator's choice
+  bool restart_on_command = false;      // restart the integrator when the joint command changes
 };
 
 struct ImuConfig {
@@ -60,6 +62,16 @@ struct GeometryConfig {
   double box_corner_radius_m = 0.01;  // URDF box collisions become 8 corner spheres of this radius
 };
 
+// Motor rotors as bodies spinning at gear_ratio x joint rate (a gear constraint), so the reflected inertia
+// gr^2 I_spin (2.3e-3 / 2.3e-3 / 5.5e-3 kg m^2, far above the shank's own inertia) is in the dynamics.
+// Rotor masses are already lumped into the URDF links; each rotor body adds only 1 g.
+struct RotorConfig {
+  bool enabled = false;
+  Eigen::Vector3d gear_ratio{6.0, 6.0, 9.33};  // ab/ad, hip, knee
+  double spin_inertia_kg_m2 = 63e-6;
+  double transverse_inertia_kg_m2 = 33e-6;
+};
+
 struct SimConfig {
   std::string urdf_file;     // absolute after loading
   std::string terrain_file;  // absolute after loading
@@ -67,6 +79,7 @@ struct SimConfig {
   TimeConfig time;
   IntegratorConfig integrator;
   MotorParams motor;                 // viscous/coulomb come from the URDF <dynamics> of each joint
+  RotorConfig rotors;
   double command_timeout_s = 0.1;    // older accepted command -> damping mode
   ContactParams contact;
   GeometryConfig geometry;

@@ -198,6 +198,9 @@ SimCore::SimCore(const SimConfig& config, const Terrain& terrain)
   im.inputs.contact = config.contact;
   for (int s = 0; s < static_cast<int>(r.spheres.size()); ++s)
     for (int f = 0; f < static_cast<int>(terrain_.surfaces.size()); ++f) im.pairs.push_back({s, f});
+  if (config.rotors.enabled) {
+    AddRotors(config.rotors.gear_ratio, config.rotors.spin_inertia_kg_m2, config.rotors.transverse_inertia_kg_m2, &r);
+  }
   im.model = Model{im.robot.get(), &terrain_, &im.inputs, &im.pairs};
   st::Force::Gravity(r.forces, r.matter, -st::ZAxis, config.gravity_m_s2);
   st::Force::Custom(r.forces, new ActuatorForce(im.model));
@@ -211,6 +214,9 @@ SimCore::SimCore(const SimConfig& config, const Terrain& terrain)
   im.integrator->setAccuracy(config.integrator.accuracy);
   im.integrator->setAllowInterpolation(false);
   if (config.integrator.max_step_s > 0.0) im.integrator->setMaximumStepSize(config.integrator.max_step_s);
+  if (config.integrator.initial_step_s > 0.0) {
+    im.integrator->setInitialStepSize(config.integrator.initial_step_s);
+  }
   Reset(config.initial.pose);
 }
 
@@ -270,7 +276,10 @@ bool SimCore::ResetToPose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& 
   SimbodyRobot& r = *im.robot;
   st::State s = r.system.getDefaultState();
   r.trunk.setQToFitTransform(s, st::Transform(ToRotation(q_WB), ToVec3(p_W)));
-  for (int j = 0; j < kNumJoints; ++j) r.joints[j].setOneQ(s, 0, q[j]);
+  for (int j = 0; j < kNumJoints; ++j) {
+    r.joints[j].setOneQ(s, 0, q[j]);
+    if (!r.rotors[j].isEmptyHandle()) r.rotors[j].setOneQ(s, 0, r.gear_ratio[j] * q[j]);
+  }
   s.updU() = 0.0;
   s.setTime(0.0);
   for (ContactPair& pair : im.pairs) pair.anchored = false;
@@ -308,7 +317,7 @@ CommandCheck SimCore::SubmitCommand(const LowCmdInput& cmd) {
     same = same && a.mode == b.mode && a.q == b.q && a.dq == b.dq && a.kp == b.kp && a.kd == b.kd &&
            a.tau == b.tau;
   }
-  if (!same) im.inputs_changed = true;
+  if (!same && config_.integrator.restart_on_command) im.inputs_changed = true;
   im.inputs.command = cmd.joints;
   im.have_command = true;
   im.last_command_time_s = time_s();

@@ -201,6 +201,7 @@ struct Builder {
       const st::Rotation R_JM(st::UnitVec3(axis), st::ZAxis);  // M's z axis = the URDF axis
       const st::Transform X_PF = pj.X_BJ * st::Transform(R_JM);
       const st::Transform X_BM(R_JM);
+      robot->joint_frames[slot] = {mobod.getMobilizedBodyIndex(), X_PF};
       robot->joint_names[slot] = j.name;
       robot->joint_damping_nm_s_rad[slot] = j.dynamics ? j.dynamics->damping : 0.0;
       robot->joint_friction_nm[slot] = j.dynamics ? j.dynamics->friction : 0.0;
@@ -217,6 +218,27 @@ struct Builder {
 };
 
 }  // namespace
+
+void AddRotors(const Eigen::Vector3d& gear_ratio, double spin_inertia, double transverse_inertia,
+               SimbodyRobot* robot) {
+  constexpr double kRotorMassKg = 1e-3;  // Simbody bodies need mass; the real rotor mass is in the URDF links
+  const st::MassProperties props(kRotorMassKg, st::Vec3(0.0),
+                                 st::Inertia(transverse_inertia, transverse_inertia, spin_inertia));
+  for (int j = 0; j < kNumJoints; ++j) {
+    const auto& [parent, X_PF] = robot->joint_frames[j];
+    robot->rotors[j] = st::MobilizedBody::Pin(robot->matter.updMobilizedBody(parent), X_PF,
+                                              st::Body::Rigid(props), st::Transform());
+    robot->gear_ratio[j] = gear_ratio[j % 3];
+    st::Vector coefficients(3);
+    coefficients[0] = -robot->gear_ratio[j];  // f(q_joint, q_rotor) = q_rotor - gr q_joint = 0
+    coefficients[1] = 1.0;
+    coefficients[2] = 0.0;
+    std::vector<st::MobilizedBodyIndex> bodies{robot->joints[j].getMobilizedBodyIndex(),
+                                               robot->rotors[j].getMobilizedBodyIndex()};
+    std::vector<st::MobilizerQIndex> coords{st::MobilizerQIndex(0), st::MobilizerQIndex(0)};
+    st::Constraint::CoordinateCoupler(robot->matter, new st::Function::Linear(coefficients), bodies, coords);
+  }
+}
 
 std::unique_ptr<SimbodyRobot> BuildSimbodyRobot(const std::string& urdf_path, double knee_radius_m,
                                                 double box_corner_radius_m) {

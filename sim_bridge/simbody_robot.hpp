@@ -30,6 +30,10 @@ struct SimbodyRobot {
   SimTK::MobilizedBody::Free trunk;
   std::array<SimTK::MobilizedBody::Pin, kNumJoints> joints;  // FR, FL, HR, HL x (ab/ad, hip, knee)
   std::array<std::string, kNumJoints> joint_names;
+  std::array<SimTK::MobilizedBody::Pin, kNumJoints> rotors;  // empty handles when rotors are off
+  std::array<double, kNumJoints> gear_ratio{};
+  // Parent body and inboard frame F (z = joint axis) of each joint, where its rotor is mounted.
+  std::array<std::pair<SimTK::MobilizedBodyIndex, SimTK::Transform>, kNumJoints> joint_frames;
   Eigen::Matrix<double, kNumJoints, 1> joint_damping_nm_s_rad;  // URDF <dynamics damping>
   Eigen::Matrix<double, kNumJoints, 1> joint_friction_nm;       // URDF <dynamics friction>
   std::vector<ContactSphere> spheres;
@@ -37,6 +41,11 @@ struct SimbodyRobot {
   double total_mass_kg = 0.0;
   std::vector<std::string> warnings;  // URDF values the builder had to adjust (logged by the bridge)
 };
+
+// Adds a rotor body per joint on the joint's parent body, spinning about the joint axis, tied to the
+// joint by q_rotor = gear_ratio * q_joint (Constraint::CoordinateCoupler).
+void AddRotors(const Eigen::Vector3d& gear_ratio, double spin_inertia, double transverse_inertia,
+               SimbodyRobot* robot);
 
 // Builds the model from `urdf_path`. Throws std::runtime_error naming the file and the element when the
 // URDF is not a four-legged (FR, FL, HR, HL) ab/ad-hip-knee robot with a sphere foot per leg, or when a
