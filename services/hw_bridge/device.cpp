@@ -6,23 +6,30 @@ namespace tvmpc::hw {
 
 const char* DeviceStatusName(DeviceStatus status) {
   switch (status) {
-    case DeviceStatus::kOk: return "ok";
-    case DeviceStatus::kNoNewData: return "no_new_data";
-    case DeviceStatus::kStale: return "stale";
-    case DeviceStatus::kError: return "error";
-    case DeviceStatus::kNotActive: return "not_active";
+    case DeviceStatus::kOk:
+      return "ok";
+    case DeviceStatus::kNoNewData:
+      return "no_new_data";
+    case DeviceStatus::kStale:
+      return "stale";
+    case DeviceStatus::kError:
+      return "error";
+    case DeviceStatus::kNotActive:
+      return "not_active";
   }
   return "invalid";
 }
 
 void Device::Configure() {
-  if (state_ != LifecycleState::kUnconfigured) throw std::logic_error("device: Configure() called twice");
+  if (state_ != LifecycleState::kUnconfigured)
+    throw std::logic_error("device: Configure() called twice");
   OnConfigure();
   state_ = LifecycleState::kInactive;
 }
 
 void Device::Activate() {
-  if (state_ != LifecycleState::kInactive) throw std::logic_error("device: Activate() needs the inactive state");
+  if (state_ != LifecycleState::kInactive)
+    throw std::logic_error("device: Activate() needs the inactive state");
   OnActivate();
   state_ = LifecycleState::kActive;
 }

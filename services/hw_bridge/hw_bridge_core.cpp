@@ -26,13 +26,15 @@ void HwBridgeCore::Step(const HwBridgeInputs& in, HwBridgeOutputs* out) {
   ls.stamp_ns = in.stamp_ns;
   ls.joints = in.joints;
   ls.imu = in.imu;
-  const bool imu_ok = in.imu.valid && (in.imu_status == DeviceStatus::kOk || in.imu_status == DeviceStatus::kNoNewData);
+  const bool imu_ok = in.imu.valid && (in.imu_status == DeviceStatus::kOk ||
+                                       in.imu_status == DeviceStatus::kNoNewData);
   ls.imu.valid = imu_ok;
   ls.imu_fault = !imu_ok;
   ls.cmd_timeout = (safety_out_.faults & fault::kCmdTimeout) != 0;
   ls.cmd_bad_checksum = (safety_out_.faults & fault::kBadChecksum) != 0;
   ls.estop = (safety_out_.faults & (fault::kEstop | fault::kShutdown)) != 0 || in.estop_engaged;
-  ls.motor_fault = in.spine_status != DeviceStatus::kOk || (safety_out_.faults & fault::kMotorLink) != 0;
+  ls.motor_fault =
+      in.spine_status != DeviceStatus::kOk || (safety_out_.faults & fault::kMotorLink) != 0;
 }
 
 }  // namespace tvmpc::hw

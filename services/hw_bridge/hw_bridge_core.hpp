@@ -1,11 +1,12 @@
 #pragma once
-// Core of the hardware bridge (no DDS): one Step() per control tick turns the device readings, the newest
-// LowCmd_ and the e-stop/enable/shutdown events into the joint commands to write and the LowState to publish.
+// Core of the hardware bridge (no DDS): one Step() per control tick turns the device readings, the
+// newest LowCmd_ and the e-stop/enable/shutdown events into the joint commands to write and the
+// LowState to publish.
 //
-// Inputs with no data yet: before the first command the motors stay off (kDisabled); a stale IMU is reported
-// with imu_fault and its last sample (valid = false) but does not stop the motors (the estimator decides);
-// a failing SPIne link is a motor fault and, after SafetyConfig::max_link_failures exchanges, damping.
-// Step() never allocates or throws.
+// Inputs with no data yet: before the first command the motors stay off (kDisabled); a stale IMU is
+// reported with imu_fault and its last sample (valid = false) but does not stop the motors (the
+// estimator decides); a failing SPIne link is a motor fault and, after
+// SafetyConfig::max_link_failures exchanges, damping. Step() never allocates or throws.
 #include <cstdint>
 
 #include "services/hw_bridge/device.hpp"
@@ -17,8 +18,8 @@
 namespace tvmpc::hw {
 
 struct HwBridgeInputs {
-  double now_s = 0.0;       // monotonic time [s]
-  uint64_t stamp_ns = 0;    // measurement time stamped into LowState_ [ns]
+  double now_s = 0.0;     // monotonic time [s]
+  uint64_t stamp_ns = 0;  // measurement time stamped into LowState_ [ns]
   JointMeasurements joints;
   DeviceStatus spine_status = DeviceStatus::kNotActive;
   uint64_t max_consecutive_link_failures = 0;
@@ -37,11 +38,12 @@ struct BridgeLowState {
   uint64_t stamp_ns = 0;
   JointMeasurements joints;
   ImuMeasurement imu;
-  bool cmd_timeout = false;       // watchdog tripped (latched until re-enable)
-  bool cmd_bad_checksum = false;  // a LowCmd_ was rejected for its checksum (latched until re-enable)
-  bool estop = false;             // e-stop engaged or shutdown in progress
-  bool imu_fault = false;         // IMU stale or invalid
-  bool motor_fault = false;       // SPIne exchange failed this tick or the link fault is latched
+  bool cmd_timeout = false;  // watchdog tripped (latched until re-enable)
+  bool cmd_bad_checksum =
+      false;                 // a LowCmd_ was rejected for its checksum (latched until re-enable)
+  bool estop = false;        // e-stop engaged or shutdown in progress
+  bool imu_fault = false;    // IMU stale or invalid
+  bool motor_fault = false;  // SPIne exchange failed this tick or the link fault is latched
 };
 
 struct HwBridgeOutputs {

@@ -18,7 +18,8 @@ ImuMeasurement ConvertMipSample(const ImuConfig& config, const MipImuSample& s) 
   const Eigen::Matrix3d R_WB = R_W_NED * q.toRotationMatrix() * config.R_body_sensor.transpose();
   m.q_WB = Eigen::Quaterniond(R_WB);
   if (m.q_WB.w() < 0.0) m.q_WB.coeffs() *= -1.0;
-  m.omega_B = config.R_body_sensor * Eigen::Vector3d(s.gyro_rad_s[0], s.gyro_rad_s[1], s.gyro_rad_s[2]);
+  m.omega_B =
+      config.R_body_sensor * Eigen::Vector3d(s.gyro_rad_s[0], s.gyro_rad_s[1], s.gyro_rad_s[2]);
   m.accel_B = config.R_body_sensor * Eigen::Vector3d(s.accel_g[0], s.accel_g[1], s.accel_g[2]) *
               config.gravity_m_s2;
   m.valid = s.has_quaternion && s.has_gyro && s.has_accel && norm > 1e-6;

@@ -6,17 +6,23 @@ namespace tvmpc::hw {
 
 double JointConventions::Scale(int leg, int joint_type) const {
   switch (joint_type) {
-    case 0: return abad_sign[leg];
-    case 1: return hip_sign[leg];
-    default: return knee_scale[leg];
+    case 0:
+      return abad_sign[leg];
+    case 1:
+      return hip_sign[leg];
+    default:
+      return knee_scale[leg];
   }
 }
 
 double JointConventions::Offset(int leg, int joint_type) const {
   switch (joint_type) {
-    case 0: return 0.0;
-    case 1: return hip_offset_rad[leg];
-    default: return knee_offset_rad[leg];
+    case 0:
+      return 0.0;
+    case 1:
+      return hip_offset_rad[leg];
+    default:
+      return knee_offset_rad[leg];
   }
 }
 
@@ -42,7 +48,8 @@ CommandFields Fields(Command* c) {
 
 }  // namespace
 
-void ToBoardCommand(const JointConventions& conv, const JointCommands& cmd, int board, SpineCommand* out) {
+void ToBoardCommand(const JointConventions& conv, const JointCommands& cmd, int board,
+                    SpineCommand* out) {
   CommandFields f = Fields(out);
   for (int slot = 0; slot < kLegsPerBoard; ++slot) {
     const int leg = board * kLegsPerBoard + slot;
@@ -63,7 +70,8 @@ void ToBoardCommand(const JointConventions& conv, const JointCommands& cmd, int 
   out->checksum = 0;
 }
 
-void FromBoardCommand(const JointConventions& conv, const SpineCommand& command, int board, JointCommands* out) {
+void FromBoardCommand(const JointConventions& conv, const SpineCommand& command, int board,
+                      JointCommands* out) {
   SpineCommand copy = command;
   CommandFields f = Fields(&copy);
   for (int slot = 0; slot < kLegsPerBoard; ++slot) {
@@ -82,7 +90,8 @@ void FromBoardCommand(const JointConventions& conv, const SpineCommand& command,
   }
 }
 
-void FromBoardData(const JointConventions& conv, const SpineData& data, int board, JointMeasurements* out) {
+void FromBoardData(const JointConventions& conv, const SpineData& data, int board,
+                   JointMeasurements* out) {
   const float* q[3] = {data.q_abad, data.q_hip, data.q_knee};
   const float* qd[3] = {data.qd_abad, data.qd_hip, data.qd_knee};
   for (int slot = 0; slot < kLegsPerBoard; ++slot) {
@@ -96,7 +105,8 @@ void FromBoardData(const JointConventions& conv, const SpineData& data, int boar
   }
 }
 
-void ToBoardData(const JointConventions& conv, const JointMeasurements& m, int board, SpineData* out) {
+void ToBoardData(const JointConventions& conv, const JointMeasurements& m, int board,
+                 SpineData* out) {
   float* q[3] = {out->q_abad, out->q_hip, out->q_knee};
   float* qd[3] = {out->qd_abad, out->qd_hip, out->qd_knee};
   for (int slot = 0; slot < kLegsPerBoard; ++slot) {

@@ -1,6 +1,6 @@
 #pragma once
-// Plain (DDS-free) copy of one LowCmd_ sample as the bridge core sees it. msg_translation.hpp fills it from
-// the DDS message and verifies the message checksum there.
+// Plain (DDS-free) copy of one LowCmd_ sample as the bridge core sees it. msg_translation.hpp fills
+// it from the DDS message and verifies the message checksum there.
 #include <array>
 #include <cstdint>
 

@@ -1,12 +1,13 @@
-// tvmpc_hw_bridge: the real Mini Cheetah (two SPIne boards + 3DM-GX5 IMU) behind rt/<robot>/low_state and
-// rt/<robot>/low_cmd, with the same types and QoS as the simulator bridge, plus rt/<robot>/estop.
-// Wiring only: config, devices, DDS endpoints and the fixed-rate loop; the logic is in HwBridgeCore.
+// tvmpc_hw_bridge: the real Mini Cheetah (two SPIne boards + 3DM-GX5 IMU) behind
+// rt/<robot>/low_state and rt/<robot>/low_cmd, with the same types and QoS as the simulator bridge,
+// plus rt/<robot>/estop. Wiring only: config, devices, DDS endpoints and the fixed-rate loop; the
+// logic is in HwBridgeCore.
 //
 // Loop per tick (cfg.rate_hz, absolute-time sleep on CLOCK_MONOTONIC):
-//   Read joints (last exchange) and IMU -> take newest low_cmd, estop samples -> core.Step -> one SPIne
-//   exchange with the safe commands -> publish low_state -> heartbeat.
-// SIGINT/SIGTERM: damping for shutdown_damping_s, then motors off, exit 0. Setup errors: exit 1 with the
-// message. --dry-run: sensors only, the motors are never enabled.
+//   Read joints (last exchange) and IMU -> take newest low_cmd, estop samples -> core.Step -> one
+//   SPIne exchange with the safe commands -> publish low_state -> heartbeat.
+// SIGINT/SIGTERM: damping for shutdown_damping_s, then motors off, exit 0. Setup errors: exit 1
+// with the message. --dry-run: sensors only, the motors are never enabled.
 #include <time.h>
 
 #include <algorithm>
@@ -30,10 +31,13 @@ namespace {
 
 msg::Lifecycle LifecycleOf(SafetyMode mode) {
   switch (mode) {
-    case SafetyMode::kDisabled: return msg::Lifecycle::kInactive;
+    case SafetyMode::kDisabled:
+      return msg::Lifecycle::kInactive;
     case SafetyMode::kEnabling:
-    case SafetyMode::kActive: return msg::Lifecycle::kActive;
-    case SafetyMode::kDamping: return msg::Lifecycle::kDegraded;
+    case SafetyMode::kActive:
+      return msg::Lifecycle::kActive;
+    case SafetyMode::kDamping:
+      return msg::Lifecycle::kDegraded;
   }
   return msg::Lifecycle::kError;
 }
@@ -68,15 +72,21 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
   service::ShutdownSignal shutdown;
 
   dds::Participant participant(options.domain);
-  dds::Topic<msg::LowState> state_topic(participant, msg::TopicName(options.robot, msg::topic::kLowState));
-  dds::Topic<msg::LowCmd> cmd_topic(participant, msg::TopicName(options.robot, msg::topic::kLowCmd));
-  dds::Topic<msg::Estop> estop_topic(participant, msg::TopicName(options.robot, msg::topic::kEstop));
+  dds::Topic<msg::LowState> state_topic(participant,
+                                        msg::TopicName(options.robot, msg::topic::kLowState));
+  dds::Topic<msg::LowCmd> cmd_topic(participant,
+                                    msg::TopicName(options.robot, msg::topic::kLowCmd));
+  dds::Topic<msg::Estop> estop_topic(participant,
+                                     msg::TopicName(options.robot, msg::topic::kEstop));
   dds::Writer<msg::LowState> state_writer(participant, state_topic,
                                           dds::TopicQos(msg::topic::kLowState, false, true));
-  dds::Reader<msg::LowCmd> cmd_reader(participant, cmd_topic, dds::TopicQos(msg::topic::kLowCmd, false, false));
-  dds::Reader<msg::Estop> estop_reader(participant, estop_topic, dds::TopicQos(msg::topic::kEstop, false, false));
+  dds::Reader<msg::LowCmd> cmd_reader(participant, cmd_topic,
+                                      dds::TopicQos(msg::topic::kLowCmd, false, false));
+  dds::Reader<msg::Estop> estop_reader(participant, estop_topic,
+                                       dds::TopicQos(msg::topic::kEstop, false, false));
   const double period_s = 1.0 / cfg.rate_hz;
-  service::Heartbeat heartbeat(participant, options.robot, options.service_name, 0.5, period_s * 1e6);
+  service::Heartbeat heartbeat(participant, options.robot, options.service_name, 0.5,
+                               period_s * 1e6);
   heartbeat.SetState(msg::Lifecycle::kStarting);
   heartbeat.PublishNow();
 
@@ -87,10 +97,16 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
   spine.Activate();
   imu.Activate();
   HwBridgeCore core(cfg.safety);
-  log.Info("started", {{"transport", cfg.spine.transport == SpineTransportKind::kSpidev ? "spidev" : "emulator-socket"},
-                       {"spine0", cfg.spine.devices[0]}, {"spine1", cfg.spine.devices[1]}, {"imu", cfg.imu.device},
-                       {"rate_hz", cfg.rate_hz}, {"dry_run", cfg.dry_run}, {"domain", options.domain},
-                       {"enable_on_start", cfg.safety.enable_on_start}});
+  log.Info("started",
+           {{"transport",
+             cfg.spine.transport == SpineTransportKind::kSpidev ? "spidev" : "emulator-socket"},
+            {"spine0", cfg.spine.devices[0]},
+            {"spine1", cfg.spine.devices[1]},
+            {"imu", cfg.imu.device},
+            {"rate_hz", cfg.rate_hz},
+            {"dry_run", cfg.dry_run},
+            {"domain", options.domain},
+            {"enable_on_start", cfg.safety.enable_on_start}});
 
   HwBridgeInputs in;
   HwBridgeOutputs out;
@@ -104,10 +120,12 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
   int64_t next_ns = service::MonotonicNs();
   while (true) {
     next_ns += period_ns;
-    timespec wake{static_cast<time_t>(next_ns / 1000000000), static_cast<long>(next_ns % 1000000000)};
+    timespec wake{static_cast<time_t>(next_ns / 1000000000),
+                  static_cast<long>(next_ns % 1000000000)};
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
     const int64_t start_ns = service::MonotonicNs();
-    if (start_ns - next_ns > period_ns) {  // missed a whole tick: count it and do not try to catch up
+    if (start_ns - next_ns >
+        period_ns) {  // missed a whole tick: count it and do not try to catch up
       heartbeat.CountOverrun();
       next_ns = start_ns;
     }
@@ -117,7 +135,8 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
     in.stamp_ns = static_cast<uint64_t>(service::WallNs());
     in.spine_status = spine.Read(&in.joints);
     const SpineCounters& sc = spine.counters();
-    in.max_consecutive_link_failures = std::max(sc.consecutive_failures[0], sc.consecutive_failures[1]);
+    in.max_consecutive_link_failures =
+        std::max(sc.consecutive_failures[0], sc.consecutive_failures[1]);
     in.imu_status = imu.Read(now_s, &in.imu);
     in.command = nullptr;
     if (cmd_reader.TakeLatest(&cmd_msg)) {
@@ -139,13 +158,17 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
 
     if (out.new_faults != 0) heartbeat.SetError(FaultText(out.new_faults));
     if (out.mode != last_mode) {
-      log.Info("safety mode", {{"from", SafetyModeName(last_mode)}, {"to", SafetyModeName(out.mode)},
-                               {"faults", static_cast<unsigned>(out.faults)}, {"tick", out.low_state.tick}});
+      log.Info("safety mode", {{"from", SafetyModeName(last_mode)},
+                               {"to", SafetyModeName(out.mode)},
+                               {"faults", static_cast<unsigned>(out.faults)},
+                               {"tick", out.low_state.tick}});
       if (in.enable_request && out.mode == SafetyMode::kEnabling) heartbeat.SetError("");
       last_mode = out.mode;
       heartbeat.SetState(LifecycleOf(out.mode));
-    } else if (in.enable_request && out.mode != SafetyMode::kEnabling && out.mode != SafetyMode::kActive) {
-      log.Warn("enable refused", {{"mode", SafetyModeName(out.mode)}, {"faults", static_cast<unsigned>(out.faults)},
+    } else if (in.enable_request && out.mode != SafetyMode::kEnabling &&
+               out.mode != SafetyMode::kActive) {
+      log.Warn("enable refused", {{"mode", SafetyModeName(out.mode)},
+                                  {"faults", static_cast<unsigned>(out.faults)},
                                   {"dry_run", cfg.dry_run}});
     }
     const SafetyCounters& safety = core.safety().counters();
@@ -167,14 +190,16 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
         heartbeat.SetState(msg::Lifecycle::kStopping);
         log.Info("shutdown requested: damping", {{"signal", shutdown.signal_number()}});
       }
-      if (static_cast<double>(start_ns - shutdown_started_ns) * 1e-9 >= cfg.shutdown_damping_s) break;
+      if (static_cast<double>(start_ns - shutdown_started_ns) * 1e-9 >= cfg.shutdown_damping_s)
+        break;
     }
   }
   spine.Deactivate();  // one motors-off frame to each board
   imu.Deactivate();
   heartbeat.SetState(msg::Lifecycle::kStopping);
   heartbeat.PublishNow();
-  log.Info("stopped", {{"ticks", core.tick()}, {"rejected", core.safety().counters().commands_rejected}});
+  log.Info("stopped",
+           {{"ticks", core.tick()}, {"rejected", core.safety().counters().commands_rejected}});
   return 0;
 }
 
@@ -184,12 +209,15 @@ int Run(const service::Options& options, HwBridgeConfig cfg, bool dry_run_flag) 
 int main(int argc, char** argv) {
   CLI::App extra;
   bool dry_run = false;
-  extra.add_flag("--dry-run", dry_run, "read the sensors and publish low_state; never enable the motors");
-  auto options = tvmpc::service::ParseOptions(argc, argv, "hw_bridge",
-                                              "Hardware bridge: SPIne boards + IMU behind low_state/low_cmd", &extra);
+  extra.add_flag("--dry-run", dry_run,
+                 "read the sensors and publish low_state; never enable the motors");
+  auto options = tvmpc::service::ParseOptions(
+      argc, argv, "hw_bridge", "Hardware bridge: SPIne boards + IMU behind low_state/low_cmd",
+      &extra);
   if (options.exit_code) return *options.exit_code;
   try {
-    if (options.config_path.empty()) throw std::runtime_error("--config FILE is required (configs/hw_bridge.yaml)");
+    if (options.config_path.empty())
+      throw std::runtime_error("--config FILE is required (configs/hw_bridge.yaml)");
     const tvmpc::hw::HwBridgeConfig cfg = tvmpc::hw::LoadHwBridgeConfig(options.config_path);
     return tvmpc::hw::Run(options, cfg, dry_run);
   } catch (const std::exception& e) {

@@ -26,15 +26,17 @@ void PutFloatBe(float value, uint8_t* out) {
 }
 
 float GetFloatBe(const uint8_t* in) {
-  const uint32_t bits = (static_cast<uint32_t>(in[0]) << 24) | (static_cast<uint32_t>(in[1]) << 16) |
-                        (static_cast<uint32_t>(in[2]) << 8) | static_cast<uint32_t>(in[3]);
+  const uint32_t bits = (static_cast<uint32_t>(in[0]) << 24) |
+                        (static_cast<uint32_t>(in[1]) << 16) | (static_cast<uint32_t>(in[2]) << 8) |
+                        static_cast<uint32_t>(in[3]);
   float value = 0.0F;
   std::memcpy(&value, &bits, 4);
   return value;
 }
 
 // Append a field of `count` floats; returns the new write position.
-std::size_t PutField(uint8_t descriptor, const float* values, std::size_t count, uint8_t* out, std::size_t pos) {
+std::size_t PutField(uint8_t descriptor, const float* values, std::size_t count, uint8_t* out,
+                     std::size_t pos) {
   out[pos] = static_cast<uint8_t>(2 + 4 * count);
   out[pos + 1] = descriptor;
   for (std::size_t i = 0; i < count; ++i) PutFloatBe(values[i], out + pos + 2 + 4 * i);
@@ -44,8 +46,8 @@ std::size_t PutField(uint8_t descriptor, const float* values, std::size_t count,
 }  // namespace
 
 std::size_t EncodeMipImuPacket(const MipImuSample& sample, uint8_t* out, std::size_t capacity) {
-  const std::size_t payload = (sample.has_accel ? 14 : 0) + (sample.has_gyro ? 14 : 0) +
-                              (sample.has_quaternion ? 18 : 0);
+  const std::size_t payload =
+      (sample.has_accel ? 14 : 0) + (sample.has_gyro ? 14 : 0) + (sample.has_quaternion ? 18 : 0);
   const std::size_t total = 4 + payload + 2;
   if (capacity < total) return 0;
   out[0] = kMipSync1;
@@ -55,7 +57,8 @@ std::size_t EncodeMipImuPacket(const MipImuSample& sample, uint8_t* out, std::si
   std::size_t pos = 4;
   if (sample.has_accel) pos = PutField(kMipFieldScaledAccel, sample.accel_g.data(), 3, out, pos);
   if (sample.has_gyro) pos = PutField(kMipFieldScaledGyro, sample.gyro_rad_s.data(), 3, out, pos);
-  if (sample.has_quaternion) pos = PutField(kMipFieldQuaternion, sample.quaternion.data(), 4, out, pos);
+  if (sample.has_quaternion)
+    pos = PutField(kMipFieldQuaternion, sample.quaternion.data(), 4, out, pos);
   const uint16_t checksum = MipChecksum(out, pos);
   out[pos] = static_cast<uint8_t>(checksum >> 8);
   out[pos + 1] = static_cast<uint8_t>(checksum);
@@ -86,7 +89,8 @@ int MipParser::Drain(MipImuSample* latest) {
   while (true) {
     // Find the sync pair; keep a trailing 0x75 that may be the first half of one.
     std::size_t start = 0;
-    while (start + 1 < size_ && !(buffer_[start] == kMipSync1 && buffer_[start + 1] == kMipSync2)) ++start;
+    while (start + 1 < size_ && !(buffer_[start] == kMipSync1 && buffer_[start + 1] == kMipSync2))
+      ++start;
     if (start + 1 >= size_ && size_ > 0 && buffer_[size_ - 1] != kMipSync1) start = size_;
     if (start > 0) {
       if (start > size_) start = size_;
@@ -122,13 +126,16 @@ int MipParser::Drain(MipImuSample* latest) {
       const uint8_t descriptor = buffer_[pos + 1];
       const uint8_t* data = buffer_.data() + pos + 2;
       if (descriptor == kMipFieldScaledAccel && len == 14) {
-        for (int i = 0; i < 3; ++i) sample.accel_g[static_cast<size_t>(i)] = GetFloatBe(data + 4 * i);
+        for (int i = 0; i < 3; ++i)
+          sample.accel_g[static_cast<size_t>(i)] = GetFloatBe(data + 4 * i);
         sample.has_accel = true;
       } else if (descriptor == kMipFieldScaledGyro && len == 14) {
-        for (int i = 0; i < 3; ++i) sample.gyro_rad_s[static_cast<size_t>(i)] = GetFloatBe(data + 4 * i);
+        for (int i = 0; i < 3; ++i)
+          sample.gyro_rad_s[static_cast<size_t>(i)] = GetFloatBe(data + 4 * i);
         sample.has_gyro = true;
       } else if (descriptor == kMipFieldQuaternion && len == 18) {
-        for (int i = 0; i < 4; ++i) sample.quaternion[static_cast<size_t>(i)] = GetFloatBe(data + 4 * i);
+        for (int i = 0; i < 4; ++i)
+          sample.quaternion[static_cast<size_t>(i)] = GetFloatBe(data + 4 * i);
         sample.has_quaternion = true;
       }
       pos += len;

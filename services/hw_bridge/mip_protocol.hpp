@@ -1,9 +1,11 @@
 #pragma once
-// LORD MicroStrain MIP protocol (3DM-GX5 series): packet encoding and an incremental, resynchronising parser.
+// LORD MicroStrain MIP protocol (3DM-GX5 series): packet encoding and an incremental,
+// resynchronising parser.
 //
-// Packet: 0x75 0x65 | descriptor set (1 byte) | payload length (1 byte) | fields | checksum (2 bytes).
-// Field:  length (1 byte, counts itself, the descriptor byte and the data) | field descriptor | data.
-// Checksum: 8-bit Fletcher over every byte from the first sync byte to the last payload byte,
+// Packet: 0x75 0x65 | descriptor set (1 byte) | payload length (1 byte) | fields | checksum (2
+// bytes). Field:  length (1 byte, counts itself, the descriptor byte and the data) | field
+// descriptor | data. Checksum: 8-bit Fletcher over every byte from the first sync byte to the last
+// payload byte,
 //   a += byte; b += a (mod 256); sent as a then b.
 // Multi-byte values are big-endian; floats are IEEE-754 single precision.
 //
@@ -12,7 +14,8 @@
 //   0x05 scaled gyroscope      float x, y, z  [rad/s]  (sensor frame)
 //   0x0A orientation quaternion float q0, q1, q2, q3 (q0 scalar) — the sensor attitude w.r.t. the
 //        local NED frame; the direction of the rotation is a config choice (see imu_device.hpp).
-// Other fields in a 0x80 packet are skipped; packets of other descriptor sets are counted and skipped.
+// Other fields in a 0x80 packet are skipped; packets of other descriptor sets are counted and
+// skipped.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -44,11 +47,11 @@ uint16_t MipChecksum(const uint8_t* bytes, std::size_t n);
 std::size_t EncodeMipImuPacket(const MipImuSample& sample, uint8_t* out, std::size_t capacity);
 
 struct MipParserCounters {
-  uint64_t packets_ok = 0;          // valid 0x80 packets decoded
-  uint64_t packets_other_set = 0;   // valid packets of other descriptor sets (ignored)
+  uint64_t packets_ok = 0;         // valid 0x80 packets decoded
+  uint64_t packets_other_set = 0;  // valid packets of other descriptor sets (ignored)
   uint64_t checksum_errors = 0;
-  uint64_t malformed_fields = 0;    // valid checksum but a field length that does not fit
-  uint64_t bytes_discarded = 0;     // garbage skipped while searching for the sync bytes
+  uint64_t malformed_fields = 0;  // valid checksum but a field length that does not fit
+  uint64_t bytes_discarded = 0;   // garbage skipped while searching for the sync bytes
 };
 
 // Byte-stream parser: feed it whatever read() returned (any split); never allocates or throws.

@@ -43,7 +43,8 @@ void ToMsg(const BridgeLowState& state, msg::LowState* out) {
 }
 
 bool IsEnableRequest(const msg::Estop& estop) {
-  return estop.engaged == 0 && std::strncmp(estop.reason, kEstopEnableReason, sizeof(estop.reason)) == 0;
+  return estop.engaged == 0 &&
+         std::strncmp(estop.reason, kEstopEnableReason, sizeof(estop.reason)) == 0;
 }
 
 }  // namespace tvmpc::hw

@@ -8,10 +8,14 @@ namespace tvmpc::hw {
 
 const char* SafetyModeName(SafetyMode mode) {
   switch (mode) {
-    case SafetyMode::kDisabled: return "disabled";
-    case SafetyMode::kEnabling: return "enabling";
-    case SafetyMode::kActive: return "active";
-    case SafetyMode::kDamping: return "damping";
+    case SafetyMode::kDisabled:
+      return "disabled";
+    case SafetyMode::kEnabling:
+      return "enabling";
+    case SafetyMode::kActive:
+      return "active";
+    case SafetyMode::kDamping:
+      return "damping";
   }
   return "invalid";
 }
@@ -20,8 +24,8 @@ bool IsCommandValid(const SafetyConfig& c, const LowCommand& command) {
   for (int i = 0; i < kNumJoints; ++i) {
     const MotorCommand& m = command.motors[static_cast<size_t>(i)];
     const int j = i % 3;
-    if (!std::isfinite(m.q) || !std::isfinite(m.dq) || !std::isfinite(m.kp) || !std::isfinite(m.kd) ||
-        !std::isfinite(m.tau)) {
+    if (!std::isfinite(m.q) || !std::isfinite(m.dq) || !std::isfinite(m.kp) ||
+        !std::isfinite(m.kd) || !std::isfinite(m.tau)) {
       return false;
     }
     if (m.kd < 0.0 || m.kd > c.kd_max[j]) return false;
@@ -38,8 +42,9 @@ bool IsCommandValid(const SafetyConfig& c, const LowCommand& command) {
 SafetyLayer::SafetyLayer(const SafetyConfig& config) : config_(config) {
   for (int j = 0; j < 3; ++j) {
     if (!(config.q_min_rad[j] < config.q_max_rad[j])) {
-      throw std::invalid_argument("safety: soft limit q_min_rad must be below q_max_rad for joint type " +
-                                  std::to_string(j));
+      throw std::invalid_argument(
+          "safety: soft limit q_min_rad must be below q_max_rad for joint type " +
+          std::to_string(j));
     }
     if (config.damping_kd[j] < 0.0 || config.damping_kd[j] > config.kd_max[j]) {
       throw std::invalid_argument("safety: damping_kd must be within [0, kd_max] for joint type " +
@@ -47,7 +52,8 @@ SafetyLayer::SafetyLayer(const SafetyConfig& config) : config_(config) {
     }
   }
   if (!(config.cmd_timeout_s > 0.0) || config.enable_ramp_s < 0.0 || config.max_link_failures < 1) {
-    throw std::invalid_argument("safety: cmd_timeout_s > 0, enable_ramp_s >= 0, max_link_failures >= 1 expected");
+    throw std::invalid_argument(
+        "safety: cmd_timeout_s > 0, enable_ramp_s >= 0, max_link_failures >= 1 expected");
   }
 }
 
@@ -100,8 +106,10 @@ void SafetyLayer::Step(const SafetyInputs& in, SafetyOutputs* out) {
 
   // 3. Mode transitions.
   if (faults_ != 0 && enabled) mode_ = SafetyMode::kDamping;
-  const bool auto_enable = config_.enable_on_start && !ever_enabled_ && in.command != nullptr && faults_ == 0;
-  if ((in.enable_request || auto_enable) && mode_ != SafetyMode::kEnabling && mode_ != SafetyMode::kActive) {
+  const bool auto_enable =
+      config_.enable_on_start && !ever_enabled_ && in.command != nullptr && faults_ == 0;
+  if ((in.enable_request || auto_enable) && mode_ != SafetyMode::kEnabling &&
+      mode_ != SafetyMode::kActive) {
     if (!config_.dry_run && CausesCleared(in)) {
       faults_ = 0;
       mode_ = SafetyMode::kEnabling;
@@ -139,9 +147,10 @@ void SafetyLayer::FillOutput(const SafetyInputs& in, SafetyOutputs* out) const {
     }
     return;
   }
-  const double alpha = mode_ == SafetyMode::kActive
-                           ? 1.0
-                           : std::clamp((in.now_s - enable_start_s_) / config_.enable_ramp_s, 0.0, 1.0);
+  const double alpha =
+      mode_ == SafetyMode::kActive
+          ? 1.0
+          : std::clamp((in.now_s - enable_start_s_) / config_.enable_ramp_s, 0.0, 1.0);
   for (int i = 0; i < kNumJoints; ++i) {
     const MotorCommand& m = last_valid_.motors[static_cast<size_t>(i)];
     const double damping = (1.0 - alpha) * config_.damping_kd[i % 3];

@@ -14,16 +14,25 @@ namespace {
 
 speed_t BaudConstant(int baud, const std::string& path) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    case 460800: return B460800;
-    case 921600: return B921600;
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    case 460800:
+      return B460800;
+    case 921600:
+      return B921600;
     default:
-      throw std::runtime_error("imu: unsupported baud rate " + std::to_string(baud) + " for '" + path + "'");
+      throw std::runtime_error("imu: unsupported baud rate " + std::to_string(baud) + " for '" +
+                               path + "'");
   }
 }
 
@@ -51,7 +60,9 @@ void Raw(int fd, speed_t speed, const std::string& what) {
 int OpenRawSerialPort(const std::string& path, int baud) {
   const speed_t speed = BaudConstant(baud, path);
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error("imu: cannot open serial port '" + path + "': " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error("imu: cannot open serial port '" + path +
+                             "': " + std::strerror(errno));
   try {
     Raw(fd, speed, "'" + path + "'");
   } catch (...) {

@@ -16,10 +16,14 @@ namespace tvmpc::hw {
 
 const char* TransferStatusName(TransferStatus status) {
   switch (status) {
-    case TransferStatus::kOk: return "ok";
-    case TransferStatus::kIoError: return "io_error";
-    case TransferStatus::kTimeout: return "timeout";
-    case TransferStatus::kShort: return "short";
+    case TransferStatus::kOk:
+      return "ok";
+    case TransferStatus::kIoError:
+      return "io_error";
+    case TransferStatus::kTimeout:
+      return "timeout";
+    case TransferStatus::kShort:
+      return "short";
   }
   return "invalid";
 }
@@ -39,11 +43,13 @@ SpidevTransport::SpidevTransport(const std::string& path, uint32_t speed_hz) : s
     ::close(fd_);
     ThrowErrno("spine: cannot set SPI mode 0 on", path);
   }
-  if (::ioctl(fd_, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0 || ::ioctl(fd_, SPI_IOC_RD_BITS_PER_WORD, &bits) < 0) {
+  if (::ioctl(fd_, SPI_IOC_WR_BITS_PER_WORD, &bits) < 0 ||
+      ::ioctl(fd_, SPI_IOC_RD_BITS_PER_WORD, &bits) < 0) {
     ::close(fd_);
     ThrowErrno("spine: cannot set 8 bits per word on", path);
   }
-  if (::ioctl(fd_, SPI_IOC_WR_MAX_SPEED_HZ, &speed_hz_) < 0 || ::ioctl(fd_, SPI_IOC_RD_MAX_SPEED_HZ, &speed_hz_) < 0) {
+  if (::ioctl(fd_, SPI_IOC_WR_MAX_SPEED_HZ, &speed_hz_) < 0 ||
+      ::ioctl(fd_, SPI_IOC_RD_MAX_SPEED_HZ, &speed_hz_) < 0) {
     ::close(fd_);
     ThrowErrno("spine: cannot set SPI speed on", path);
   }
@@ -67,7 +73,8 @@ TransferStatus SpidevTransport::Transfer(const uint8_t* tx, uint8_t* rx, std::si
   return static_cast<std::size_t>(rc) == n ? TransferStatus::kOk : TransferStatus::kShort;
 }
 
-SocketTransport SocketTransport::Connect(const std::string& path, int timeout_ms, int connect_wait_ms) {
+SocketTransport SocketTransport::Connect(const std::string& path, int timeout_ms,
+                                         int connect_wait_ms) {
   const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (fd < 0) ThrowErrno("spine: cannot create socket for emulated board", path);
   sockaddr_un addr;
@@ -92,7 +99,8 @@ SocketTransport SocketTransport::Connect(const std::string& path, int timeout_ms
 
 SocketTransport::SocketTransport(int fd, int timeout_ms) : fd_(fd), timeout_ms_(timeout_ms) {}
 
-SocketTransport::SocketTransport(SocketTransport&& other) noexcept : fd_(other.fd_), timeout_ms_(other.timeout_ms_) {
+SocketTransport::SocketTransport(SocketTransport&& other) noexcept
+    : fd_(other.fd_), timeout_ms_(other.timeout_ms_) {
   other.fd_ = -1;
 }
 
@@ -101,7 +109,8 @@ SocketTransport::~SocketTransport() {
 }
 
 TransferStatus SocketTransport::Transfer(const uint8_t* tx, uint8_t* rx, std::size_t n) {
-  // Drop stale replies (a reply that arrived after an earlier timeout) so replies stay paired with requests.
+  // Drop stale replies (a reply that arrived after an earlier timeout) so replies stay paired with
+  // requests.
   uint8_t scratch[512];
   while (::recv(fd_, scratch, sizeof(scratch), MSG_DONTWAIT) > 0) {
   }

@@ -32,7 +32,8 @@ void SpineDevice::OnDeactivate() noexcept {
 DeviceStatus SpineDevice::Read(JointMeasurements* out) const {
   if (state() != LifecycleState::kActive) return DeviceStatus::kNotActive;
   *out = measurements_;
-  return (measurements_.board_valid[0] && measurements_.board_valid[1]) ? DeviceStatus::kOk : DeviceStatus::kError;
+  return (measurements_.board_valid[0] && measurements_.board_valid[1]) ? DeviceStatus::kOk
+                                                                        : DeviceStatus::kError;
 }
 
 DeviceStatus SpineDevice::Write(const JointCommands& commands) {
@@ -67,14 +68,17 @@ DeviceStatus SpineDevice::Exchange(const JointCommands& commands) {
     counters_.consecutive_failures[bi] = ok ? 0 : counters_.consecutive_failures[bi] + 1;
     all_ok = all_ok && ok;
   }
-  // The boards report no torque: estimate it as the PD torque the drivers apply to the measured state.
+  // The boards report no torque: estimate it as the PD torque the drivers apply to the measured
+  // state.
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int j = 0; j < 3; ++j) {
       const int i = 3 * leg + j;
       const double limit = conventions_.torque_limit_nm[j];
       const double tau = commands.kp[i] * (commands.q_des[i] - measurements_.q[i]) +
-                         commands.kd[i] * (commands.qd_des[i] - measurements_.qd[i]) + commands.tau_ff[i];
-      measurements_.tau_est[i] = commands.leg_enabled[static_cast<size_t>(leg)] ? std::clamp(tau, -limit, limit) : 0.0;
+                         commands.kd[i] * (commands.qd_des[i] - measurements_.qd[i]) +
+                         commands.tau_ff[i];
+      measurements_.tau_est[i] =
+          commands.leg_enabled[static_cast<size_t>(leg)] ? std::clamp(tau, -limit, limit) : 0.0;
     }
   }
   return all_ok ? DeviceStatus::kOk : DeviceStatus::kError;

@@ -1,11 +1,12 @@
 #pragma once
-// The two SPIne boards as one device: Write() performs one full-duplex exchange per board (the command frame
-// out, the board's data frame back) and Read() returns the joint state decoded from the last exchange.
-// Loop order per tick: Read (data of the previous exchange) -> compute -> Write (next exchange).
+// The two SPIne boards as one device: Write() performs one full-duplex exchange per board (the
+// command frame out, the board's data frame back) and Read() returns the joint state decoded from
+// the last exchange. Loop order per tick: Read (data of the previous exchange) -> compute -> Write
+// (next exchange).
 //
-// A board whose reply failed (transfer error, bad checksum) is marked invalid in JointMeasurements and its
-// previous joint values are kept; failures are counted per board. Deactivate() sends one frame with all
-// flags off to each board (motors off).
+// A board whose reply failed (transfer error, bad checksum) is marked invalid in JointMeasurements
+// and its previous joint values are kept; failures are counted per board. Deactivate() sends one
+// frame with all flags off to each board (motors off).
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -32,7 +33,8 @@ class SpineDevice final : public Device {
   SpineDevice(const JointConventions& conventions, TransportFactory factory);
 
   DeviceStatus Read(JointMeasurements* out) const;
-  // kOk if both boards answered with a valid frame, kError otherwise (the valid board's data is still used).
+  // kOk if both boards answered with a valid frame, kError otherwise (the valid board's data is
+  // still used).
   DeviceStatus Write(const JointCommands& commands);
 
   const SpineCounters& counters() const { return counters_; }

@@ -15,7 +15,9 @@ namespace {
 
 LowCommand Stand() {
   LowCommand c;
-  for (int i = 0; i < kNumJoints; ++i) c.motors[static_cast<size_t>(i)] = {1, (i % 3 == 2) ? 1.6 : -0.8 * (i % 3), 0.0, 30.0, 1.0, 0.5};
+  for (int i = 0; i < kNumJoints; ++i)
+    c.motors[static_cast<size_t>(i)] = {1,  (i % 3 == 2) ? 1.6 : -0.8 * (i % 3), 0.0, 30.0, 1.0,
+                                        0.5};
   c.checksum_ok = true;
   return c;
 }
@@ -85,7 +87,8 @@ void BM_MipParsePacket(benchmark::State& state) {
 }
 BENCHMARK(BM_MipParsePacket);
 
-// In-process transport straight into an emulated board (measures the bridge side plus the motor model).
+// In-process transport straight into an emulated board (measures the bridge side plus the motor
+// model).
 class DirectTransport final : public SpiTransport {
  public:
   explicit DirectTransport(emulator::SpineBoardEmulator* board) : board_(board) {}
@@ -101,7 +104,8 @@ class DirectTransport final : public SpiTransport {
 void BM_FullTickInProcess(benchmark::State& state) {
   const JointConventions conv;
   std::vector<emulator::SpineBoardEmulator> boards;
-  for (int b = 0; b < kNumBoards; ++b) boards.emplace_back(b, conv, emulator::MotorModelConfig{}, JointVector::Constant(0.5));
+  for (int b = 0; b < kNumBoards; ++b)
+    boards.emplace_back(b, conv, emulator::MotorModelConfig{}, JointVector::Constant(0.5));
   for (auto& b : boards) b.set_keep_frames(false);
   SpineDevice device(conv, [&boards](int b) -> std::unique_ptr<SpiTransport> {
     return std::make_unique<DirectTransport>(&boards[static_cast<size_t>(b)]);

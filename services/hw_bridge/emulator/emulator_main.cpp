@@ -1,10 +1,13 @@
-// tvmpc_hw_emulator: EMULATED Mini Cheetah hardware for tests and rehearsals — two SPIne boards on AF_UNIX
-// SOCK_SEQPACKET sockets (paths = spine.devices of the bridge config, which must select
-// `transport: emulator-socket`) and a MIP IMU on a pseudo-terminal (imu.device of the config becomes a
-// symlink to the pty slave). The bridge under test is the real tvmpc_hw_bridge with the same config.
+// tvmpc_hw_emulator: EMULATED Mini Cheetah hardware for tests and rehearsals — two SPIne boards on
+// AF_UNIX SOCK_SEQPACKET sockets (paths = spine.devices of the bridge config, which must select
+// `transport: emulator-socket`) and a MIP IMU on a pseudo-terminal (imu.device of the config
+// becomes a symlink to the pty slave). The bridge under test is the real tvmpc_hw_bridge with the
+// same config.
 //
-// --record PATH appends every command transfer received: 1 byte board index + 132 raw bytes per record.
-// --ready-file PATH is written once all devices exist. SIGINT/SIGTERM: remove the sockets and link, exit 0.
+// --record PATH appends every command transfer received: 1 byte board index + 132 raw bytes per
+// record.
+// --ready-file PATH is written once all devices exist. SIGINT/SIGTERM: remove the sockets and link,
+// exit 0.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -50,10 +53,12 @@ int Listen(const std::string& path) {
   sockaddr_un addr;
   std::memset(&addr, 0, sizeof(addr));
   addr.sun_family = AF_UNIX;
-  if (path.size() >= sizeof(addr.sun_path)) throw std::runtime_error("emulator: socket path too long: " + path);
+  if (path.size() >= sizeof(addr.sun_path))
+    throw std::runtime_error("emulator: socket path too long: " + path);
   std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
   ::unlink(path.c_str());
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) < 0 || ::listen(fd, 1) < 0) {
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) < 0 ||
+      ::listen(fd, 1) < 0) {
     throw std::runtime_error("emulator: cannot listen on '" + path + "': " + std::strerror(errno));
   }
   return fd;
@@ -62,8 +67,9 @@ int Listen(const std::string& path) {
 int Run(const Options& opt) {
   const HwBridgeConfig cfg = LoadHwBridgeConfig(opt.config_path);
   if (cfg.spine.transport != SpineTransportKind::kEmulatorSocket) {
-    throw std::runtime_error("emulator: " + opt.config_path +
-                             ": spine.transport must be emulator-socket (refusing to shadow real devices)");
+    throw std::runtime_error(
+        "emulator: " + opt.config_path +
+        ": spine.transport must be emulator-socket (refusing to shadow real devices)");
   }
   JointVector q0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -88,14 +94,16 @@ int Run(const Options& opt) {
   std::array<int, kNumBoards> listen_fds{-1, -1};
   std::array<int, kNumBoards> client_fds{-1, -1};
   for (int b = 0; b < kNumBoards; ++b) {
-    boards[static_cast<size_t>(b)] = std::make_unique<SpineBoardEmulator>(b, cfg.conventions, model, q0);
+    boards[static_cast<size_t>(b)] =
+        std::make_unique<SpineBoardEmulator>(b, cfg.conventions, model, q0);
     boards[static_cast<size_t>(b)]->set_keep_frames(false);
     listen_fds[static_cast<size_t>(b)] = Listen(cfg.spine.devices[static_cast<size_t>(b)]);
   }
   std::ofstream record;
   if (!opt.record_path.empty()) {
     record.open(opt.record_path, std::ios::binary | std::ios::trunc);
-    if (!record) throw std::runtime_error("emulator: cannot write --record file " + opt.record_path);
+    if (!record)
+      throw std::runtime_error("emulator: cannot write --record file " + opt.record_path);
   }
 
   sigset_t mask;
@@ -113,11 +121,13 @@ int Run(const Options& opt) {
     std::ofstream ready(opt.ready_file);
     ready << imu.slave_path() << "\n";
   }
-  std::cerr << "tvmpc_hw_emulator: boards on " << cfg.spine.devices[0] << ", " << cfg.spine.devices[1]
-            << "; IMU " << cfg.imu.device << " -> " << imu.slave_path() << "\n";
+  std::cerr << "tvmpc_hw_emulator: boards on " << cfg.spine.devices[0] << ", "
+            << cfg.spine.devices[1] << "; IMU " << cfg.imu.device << " -> " << imu.slave_path()
+            << "\n";
 
   const Eigen::Quaterniond q_WB(Eigen::AngleAxisd(opt.imu_roll_rad, Eigen::Vector3d::UnitX()));
-  const Eigen::Vector3d accel_B = q_WB.conjugate() * Eigen::Vector3d(0.0, 0.0, cfg.imu.gravity_m_s2);
+  const Eigen::Vector3d accel_B =
+      q_WB.conjugate() * Eigen::Vector3d(0.0, 0.0, cfg.imu.gravity_m_s2);
   const MipImuSample sample = MipSampleFromBody(cfg.imu, q_WB, Eigen::Vector3d::Zero(), accel_B);
   uint64_t imu_ticks = 0;
   bool running = true;
@@ -135,7 +145,8 @@ int Run(const Options& opt) {
     if (fds[1].revents & POLLIN) {
       uint64_t expirations = 0;
       if (::read(timer_fd, &expirations, sizeof(expirations)) == sizeof(expirations)) {
-        const int garbage = (opt.imu_garbage_bytes > 0 && imu_ticks % 10 == 5) ? opt.imu_garbage_bytes : 0;
+        const int garbage =
+            (opt.imu_garbage_bytes > 0 && imu_ticks % 10 == 5) ? opt.imu_garbage_bytes : 0;
         imu.Send(sample, garbage);
         ++imu_ticks;
       }
@@ -170,7 +181,8 @@ int Run(const Options& opt) {
     ::unlink(cfg.spine.devices[bi].c_str());
   }
   std::cerr << "tvmpc_hw_emulator: stopped after " << boards[0]->frames_received() << " + "
-            << boards[1]->frames_received() << " frames, " << imu.packets_sent() << " IMU packets\n";
+            << boards[1]->frames_received() << " frames, " << imu.packets_sent()
+            << " IMU packets\n";
   return 0;
 }
 
@@ -180,12 +192,15 @@ int Run(const Options& opt) {
 int main(int argc, char** argv) {
   tvmpc::hw::emulator::Options opt;
   CLI::App app{"Emulated SPIne boards and MIP IMU for tvmpc_hw_bridge (no real hardware)"};
-  app.add_option("--config", opt.config_path, "bridge config (spine.transport: emulator-socket)")->required();
-  app.add_option("--record", opt.record_path, "append every received command transfer to this file");
+  app.add_option("--config", opt.config_path, "bridge config (spine.transport: emulator-socket)")
+      ->required();
+  app.add_option("--record", opt.record_path,
+                 "append every received command transfer to this file");
   app.add_option("--ready-file", opt.ready_file, "written when the devices exist");
   app.add_option("--initial-pose", opt.initial_pose, "folded | stand");
   app.add_option("--imu-rate-hz", opt.imu_rate_hz, "MIP packet rate");
-  app.add_option("--imu-garbage-bytes", opt.imu_garbage_bytes, "random bytes before every 10th packet");
+  app.add_option("--imu-garbage-bytes", opt.imu_garbage_bytes,
+                 "random bytes before every 10th packet");
   app.add_option("--imu-roll-rad", opt.imu_roll_rad, "static body roll reported by the IMU");
   app.add_option("--seed", opt.seed, "seed of the garbage bytes");
   CLI11_PARSE(app, argc, argv);

@@ -21,8 +21,8 @@ MipImuSample MipSampleFromBody(const ImuConfig& config, const Eigen::Quaterniond
   const Eigen::Vector3d gyro_S = R_BS.transpose() * omega_B;
   const Eigen::Vector3d accel_S = R_BS.transpose() * accel_B / config.gravity_m_s2;
   MipImuSample s;
-  s.quaternion = {static_cast<float>(q_NS.w()), static_cast<float>(q_NS.x()), static_cast<float>(q_NS.y()),
-                  static_cast<float>(q_NS.z())};
+  s.quaternion = {static_cast<float>(q_NS.w()), static_cast<float>(q_NS.x()),
+                  static_cast<float>(q_NS.y()), static_cast<float>(q_NS.z())};
   for (int i = 0; i < 3; ++i) {
     s.gyro_rad_s[static_cast<size_t>(i)] = static_cast<float>(gyro_S[i]);
     s.accel_g[static_cast<size_t>(i)] = static_cast<float>(accel_S[i]);
@@ -31,12 +31,15 @@ MipImuSample MipSampleFromBody(const ImuConfig& config, const Eigen::Quaterniond
   return s;
 }
 
-PtyImuEmulator::PtyImuEmulator(const std::string& link_path, uint32_t seed) : link_path_(link_path), rng_(seed) {
+PtyImuEmulator::PtyImuEmulator(const std::string& link_path, uint32_t seed)
+    : link_path_(link_path), rng_(seed) {
   master_fd_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (master_fd_ < 0) throw std::runtime_error(std::string("imu emulator: posix_openpt: ") + std::strerror(errno));
+  if (master_fd_ < 0)
+    throw std::runtime_error(std::string("imu emulator: posix_openpt: ") + std::strerror(errno));
   if (::grantpt(master_fd_) < 0 || ::unlockpt(master_fd_) < 0) {
     ::close(master_fd_);
-    throw std::runtime_error(std::string("imu emulator: grantpt/unlockpt: ") + std::strerror(errno));
+    throw std::runtime_error(std::string("imu emulator: grantpt/unlockpt: ") +
+                             std::strerror(errno));
   }
   const char* name = ::ptsname(master_fd_);
   if (name == nullptr) {
@@ -56,8 +59,8 @@ PtyImuEmulator::PtyImuEmulator(const std::string& link_path, uint32_t seed) : li
     if (::symlink(slave_path_.c_str(), link_path_.c_str()) < 0) {
       ::close(slave_keepalive_fd_);
       ::close(master_fd_);
-      throw std::runtime_error("imu emulator: cannot create symlink '" + link_path_ + "' -> '" + slave_path_ +
-                               "': " + std::strerror(errno));
+      throw std::runtime_error("imu emulator: cannot create symlink '" + link_path_ + "' -> '" +
+                               slave_path_ + "': " + std::strerror(errno));
     }
   }
 }
@@ -71,7 +74,8 @@ PtyImuEmulator::~PtyImuEmulator() {
 bool PtyImuEmulator::Send(const MipImuSample& sample, int garbage_bytes) {
   uint8_t buffer[kMipMaxPacketBytes + 64];
   std::size_t n = 0;
-  for (int i = 0; i < garbage_bytes && n < 64; ++i) buffer[n++] = static_cast<uint8_t>(rng_() & 0xFF);
+  for (int i = 0; i < garbage_bytes && n < 64; ++i)
+    buffer[n++] = static_cast<uint8_t>(rng_() & 0xFF);
   const std::size_t packet = EncodeMipImuPacket(sample, buffer + n, sizeof(buffer) - n);
   if (packet == 0) return false;
   n += packet;
@@ -81,7 +85,8 @@ bool PtyImuEmulator::Send(const MipImuSample& sample, int garbage_bytes) {
   while (written < n) {
     const std::size_t chunk = (written < split ? split : n) - written;
     const ssize_t w = ::write(master_fd_, buffer + written, chunk);
-    if (w < 0) return errno == EAGAIN;  // nobody reading: drop, like a serial line without a listener
+    if (w < 0)
+      return errno == EAGAIN;  // nobody reading: drop, like a serial line without a listener
     written += static_cast<std::size_t>(w);
   }
   ++packets_sent_;

@@ -81,8 +81,10 @@ void SpineBoardEmulator::Integrate(const SpineCommand& c) {
         const auto k = static_cast<size_t>(3 * slot + j);
         double tau = 0.0;
         if (on) {
-          const double limit = conventions_.torque_limit_nm[j] * std::abs(conventions_.Scale(leg, j));
-          tau = kp[j][slot] * (q_des[j][slot] - q_[k]) + kd[j][slot] * (qd_des[j][slot] - qd_[k]) + tau_ff[j][slot];
+          const double limit =
+              conventions_.torque_limit_nm[j] * std::abs(conventions_.Scale(leg, j));
+          tau = kp[j][slot] * (q_des[j][slot] - q_[k]) + kd[j][slot] * (qd_des[j][slot] - qd_[k]) +
+                tau_ff[j][slot];
           tau = std::clamp(tau, -limit, limit);
         }
         const double qdd = (tau - model_.damping[j] * qd_[k]) / model_.inertia[j];

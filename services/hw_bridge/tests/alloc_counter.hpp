@@ -1,6 +1,6 @@
 #pragma once
-// Counting global operator new for the hw_tests binary (defined in alloc_counter.cpp): an AllocationCounter
-// counts the allocations made while it is alive.
+// Counting global operator new for the hw_tests binary (defined in alloc_counter.cpp): an
+// AllocationCounter counts the allocations made while it is alive.
 #include <cstddef>
 
 namespace tvmpc::hw::test {

@@ -1,4 +1,5 @@
-// The shipped configs/hw_bridge.yaml loads with the documented values; strictness names file and key.
+// The shipped configs/hw_bridge.yaml loads with the documented values; strictness names file and
+// key.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -21,7 +22,8 @@ std::string Shipped() {
   return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
 }
 
-// Loads the shipped text with `from` replaced by `to`; returns the ConfigError message ("" if it loaded).
+// Loads the shipped text with `from` replaced by `to`; returns the ConfigError message ("" if it
+// loaded).
 std::string LoadModified(const std::string& from, const std::string& to) {
   std::string text = Shipped();
   const auto at = text.find(from);
@@ -58,22 +60,30 @@ TEST(HwBridgeConfig, ShippedFileLoads) {
 }
 
 TEST(HwBridgeConfig, ErrorsNameTheKey) {
-  EXPECT_NE(LoadModified("dry_run: false", "dry_run: false\nextra_key: 1").find("extra_key"), std::string::npos);
-  EXPECT_NE(LoadModified("abad_sign: [-1, -1, 1, 1]", "abad_sign: [-1, -2, 1, 1]").find("abad_sign"),
+  EXPECT_NE(LoadModified("dry_run: false", "dry_run: false\nextra_key: 1").find("extra_key"),
             std::string::npos);
-  EXPECT_NE(LoadModified("transport: spidev", "transport: usb").find("transport"), std::string::npos);
-  EXPECT_NE(LoadModified("[1, 0, 0,  0, -1, 0,  0, 0, -1]", "[1, 0, 0,  0, 1, 0,  0, 0, -1]").find("R_body_sensor"),
+  EXPECT_NE(
+      LoadModified("abad_sign: [-1, -1, 1, 1]", "abad_sign: [-1, -2, 1, 1]").find("abad_sign"),
+      std::string::npos);
+  EXPECT_NE(LoadModified("transport: spidev", "transport: usb").find("transport"),
             std::string::npos);
-  EXPECT_NE(LoadModified("damping_kd: [1.0, 1.0, 1.0]", "damping_kd: [1.0, 20.0, 1.0]").find("damping_kd"),
+  EXPECT_NE(LoadModified("[1, 0, 0,  0, -1, 0,  0, 0, -1]", "[1, 0, 0,  0, 1, 0,  0, 0, -1]")
+                .find("R_body_sensor"),
             std::string::npos);
-  EXPECT_NE(LoadModified("  max_link_failures: 5\n", "").find("max_link_failures"), std::string::npos);
+  EXPECT_NE(LoadModified("damping_kd: [1.0, 1.0, 1.0]", "damping_kd: [1.0, 20.0, 1.0]")
+                .find("damping_kd"),
+            std::string::npos);
+  EXPECT_NE(LoadModified("  max_link_failures: 5\n", "").find("max_link_failures"),
+            std::string::npos);
   EXPECT_EQ(LoadModified("rate_hz: 500.0", "rate_hz: 1000.0"), "");
 }
 
-// The emulated-devices config differs from the robot's only in transport, device paths and enable_on_start.
+// The emulated-devices config differs from the robot's only in transport, device paths and
+// enable_on_start.
 TEST(HwBridgeConfig, EmulatedConfigMatchesTheRobotConfig) {
   const HwBridgeConfig robot = LoadHwBridgeConfig(kShipped);
-  const HwBridgeConfig emulated = LoadHwBridgeConfig(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge_emulated.yaml");
+  const HwBridgeConfig emulated =
+      LoadHwBridgeConfig(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge_emulated.yaml");
   EXPECT_EQ(emulated.spine.transport, SpineTransportKind::kEmulatorSocket);
   EXPECT_TRUE(emulated.safety.enable_on_start);
   EXPECT_EQ(emulated.rate_hz, robot.rate_hz);

@@ -1,7 +1,8 @@
-// Multi-process test: the real tvmpc_hw_bridge binary on EMULATED devices (tvmpc_hw_emulator: SPIne boards
-// on AF_UNIX sockets, MIP IMU on a pty), driven over DDS on a private domain with the loopback profile.
-// The emulator's frame record (every command transfer the "hardware" received) proves what was written.
-// Every process started here is stopped by RAII, also when an assertion fails.
+// Multi-process test: the real tvmpc_hw_bridge binary on EMULATED devices (tvmpc_hw_emulator: SPIne
+// boards on AF_UNIX sockets, MIP IMU on a pty), driven over DDS on a private domain with the
+// loopback profile. The emulator's frame record (every command transfer the "hardware" received)
+// proves what was written. Every process started here is stopped by RAII, also when an assertion
+// fails.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -44,7 +45,8 @@ std::vector<Record> ReadRecords(const std::string& path) {
   for (std::size_t pos = 0; pos + size <= bytes.size(); pos += size) {
     Record r{};
     r.board = bytes[pos];
-    r.checksum_ok = UnpackSpineCommand(reinterpret_cast<const uint8_t*>(bytes.data() + pos + 1), &r.command);
+    r.checksum_ok =
+        UnpackSpineCommand(reinterpret_cast<const uint8_t*>(bytes.data() + pos + 1), &r.command);
     out.push_back(r);
   }
   return out;
@@ -52,8 +54,8 @@ std::vector<Record> ReadRecords(const std::string& path) {
 
 bool MotorsOn(const SpineCommand& c) { return c.flags[0] != 0 || c.flags[1] != 0; }
 bool AnyTorque(const SpineCommand& c) {
-  const float* fields[] = {c.kp_abad, c.kp_hip, c.kp_knee, c.kd_abad, c.kd_hip, c.kd_knee,
-                           c.tau_abad_ff, c.tau_hip_ff, c.tau_knee_ff};
+  const float* fields[] = {c.kp_abad, c.kp_hip,      c.kp_knee,    c.kd_abad,    c.kd_hip,
+                           c.kd_knee, c.tau_abad_ff, c.tau_hip_ff, c.tau_knee_ff};
   for (const float* f : fields) {
     if (f[0] != 0.0F || f[1] != 0.0F) return true;
   }
@@ -82,30 +84,37 @@ class Rig {
     config_ = test::WriteEmulatedConfig(dir_);
     record_ = dir_ + "/frames.bin";
     domain_ = test::TestDomain(domain_offset);
-    ::setenv("CYCLONEDDS_URI", ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
+    ::setenv("CYCLONEDDS_URI",
+             ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
 
     const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/";
     emulator_ = std::make_unique<Child>(
-        std::vector<std::string>{bin + "tvmpc_hw_emulator", "--config", config_, "--record", record_, "--ready-file",
-                                 dir_ + "/ready", "--imu-garbage-bytes", "7"},
+        std::vector<std::string>{bin + "tvmpc_hw_emulator", "--config", config_, "--record",
+                                 record_, "--ready-file", dir_ + "/ready", "--imu-garbage-bytes",
+                                 "7"},
         dir_ + "/emulator.log");
-    if (!test::WaitForFile(dir_ + "/ready", 10.0)) throw std::runtime_error("emulator not ready: " + dir_);
-    std::vector<std::string> args{bin + "tvmpc_hw_bridge", "--config", config_, "--domain", std::to_string(domain_)};
+    if (!test::WaitForFile(dir_ + "/ready", 10.0))
+      throw std::runtime_error("emulator not ready: " + dir_);
+    std::vector<std::string> args{bin + "tvmpc_hw_bridge", "--config", config_, "--domain",
+                                  std::to_string(domain_)};
     if (dry_run) args.push_back("--dry-run");
     bridge_ = std::make_unique<Child>(args, dir_ + "/bridge.log");
 
     participant_ = std::make_unique<dds::Participant>(domain_);
-    state_topic_ = std::make_unique<dds::Topic<msg::LowState>>(*participant_, msg::TopicName("mc", msg::topic::kLowState));
-    cmd_topic_ = std::make_unique<dds::Topic<msg::LowCmd>>(*participant_, msg::TopicName("mc", msg::topic::kLowCmd));
-    estop_topic_ = std::make_unique<dds::Topic<msg::Estop>>(*participant_, msg::TopicName("mc", msg::topic::kEstop));
-    state_reader_ = std::make_unique<dds::Reader<msg::LowState>>(*participant_, *state_topic_,
-                                                                 dds::TopicQos(msg::topic::kLowState, false, false), 64);
-    cmd_writer_ = std::make_unique<dds::Writer<msg::LowCmd>>(*participant_, *cmd_topic_,
-                                                             dds::TopicQos(msg::topic::kLowCmd, false, true));
-    estop_writer_ = std::make_unique<dds::Writer<msg::Estop>>(*participant_, *estop_topic_,
-                                                              dds::TopicQos(msg::topic::kEstop, false, true));
-    diag_topic_ =
-        std::make_unique<dds::Topic<msg::Diagnostics>>(*participant_, msg::TopicName("mc", msg::topic::kDiagnostics));
+    state_topic_ = std::make_unique<dds::Topic<msg::LowState>>(
+        *participant_, msg::TopicName("mc", msg::topic::kLowState));
+    cmd_topic_ = std::make_unique<dds::Topic<msg::LowCmd>>(
+        *participant_, msg::TopicName("mc", msg::topic::kLowCmd));
+    estop_topic_ = std::make_unique<dds::Topic<msg::Estop>>(
+        *participant_, msg::TopicName("mc", msg::topic::kEstop));
+    state_reader_ = std::make_unique<dds::Reader<msg::LowState>>(
+        *participant_, *state_topic_, dds::TopicQos(msg::topic::kLowState, false, false), 64);
+    cmd_writer_ = std::make_unique<dds::Writer<msg::LowCmd>>(
+        *participant_, *cmd_topic_, dds::TopicQos(msg::topic::kLowCmd, false, true));
+    estop_writer_ = std::make_unique<dds::Writer<msg::Estop>>(
+        *participant_, *estop_topic_, dds::TopicQos(msg::topic::kEstop, false, true));
+    diag_topic_ = std::make_unique<dds::Topic<msg::Diagnostics>>(
+        *participant_, msg::TopicName("mc", msg::topic::kDiagnostics));
     diag_reader_ = std::make_unique<dds::Reader<msg::Diagnostics>>(
         *participant_, *diag_topic_, dds::TopicQos(msg::topic::kDiagnostics, false, false));
   }
@@ -193,7 +202,8 @@ class Rig {
 
 TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   Rig rig("main", 0, false);
-  ASSERT_TRUE(rig.WaitForBridge(20.0)) << "bridge not discovered; see " << rig.dir() << "/bridge.log";
+  ASSERT_TRUE(rig.WaitForBridge(20.0))
+      << "bridge not discovered; see " << rig.dir() << "/bridge.log";
 
   // 1. LowState_ from the emulated hardware: folded pose through the real conventions, level IMU.
   msg::LowState s{};
@@ -202,8 +212,8 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   const auto first_time = Clock::now();
   ASSERT_TRUE(rig.LatestState(1.0, &s));
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - first_time).count();
-  // Functional check of the tick rate (500 Hz configured); loose because the machine is shared by many builds
-  // (a wrong period would be off by integer factors).
+  // Functional check of the tick rate (500 Hz configured); loose because the machine is shared by
+  // many builds (a wrong period would be off by integer factors).
   const double rate_hz = static_cast<double>(s.tick - first_tick) / elapsed_s;
   EXPECT_GT(rate_hz, 200.0);
   EXPECT_LT(rate_hz, 600.0);
@@ -215,7 +225,8 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   }
   EXPECT_NEAR(s.imu.quaternion[0], 1.0, 1e-5);
   EXPECT_NEAR(s.imu.accelerometer[2], 9.80665, 1e-4);
-  EXPECT_EQ(s.status_flags & msg::kLowStateImuFault, 0U) << "IMU packets with garbage must still parse";
+  EXPECT_EQ(s.status_flags & msg::kLowStateImuFault, 0U)
+      << "IMU packets with garbage must still parse";
   EXPECT_EQ(s.status_flags & msg::kLowStateSimulated, 0U);
 
   // 2. Valid commands without an enable: motors stay off.
@@ -249,7 +260,7 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   EXPECT_NE(s.status_flags & msg::kLowStateCmdTimeout, 0U);
   rig.StartCommands([](uint64_t tick) {
     msg::LowCmd c = StandCommand(tick);
-    if (tick == 200) {  // >= 0.4 s after the start: after the re-enable below
+    if (tick == 200) {        // >= 0.4 s after the start: after the re-enable below
       c.motors[4].kp = 77.0;  // changed after the checksum was set
     }
     return c;
@@ -262,7 +273,8 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   ASSERT_TRUE(rig.LatestState(0.6, &s));
   EXPECT_NE(s.status_flags & msg::kLowStateCmdBadChecksum, 0U);
 
-  // 6. Re-enable (causes gone), then SIGINT: the bridge damps for shutdown_damping_s, turns the motors off
+  // 6. Re-enable (causes gone), then SIGINT: the bridge damps for shutdown_damping_s, turns the
+  // motors off
   //    and exits 0.
   rig.SendEstop(false, "enable");
   ASSERT_TRUE(rig.LatestState(0.4, &s));
@@ -282,8 +294,8 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
     on += MotorsOn(r.command) ? 1 : 0;
   }
   EXPECT_GT(on, 500);
-  // Each board's frames end with: active stand frames (kp 30), a run of damping frames (flags on, kp 0,
-  // kd = damping_kd 1) after SIGINT, and one motors-off frame.
+  // Each board's frames end with: active stand frames (kp 30), a run of damping frames (flags on,
+  // kp 0, kd = damping_kd 1) after SIGINT, and one motors-off frame.
   for (int b = 0; b < 2; ++b) {
     std::vector<SpineCommand> frames;
     for (const Record& r : records) {
@@ -294,11 +306,13 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
     EXPECT_FALSE(AnyTorque(frames.back())) << "board " << b;
     std::size_t k = frames.size() - 1;
     int damping = 0;
-    while (k > 0 && MotorsOn(frames[k - 1]) && frames[k - 1].kp_hip[0] == 0.0F && frames[k - 1].kd_hip[0] == 1.0F) {
+    while (k > 0 && MotorsOn(frames[k - 1]) && frames[k - 1].kp_hip[0] == 0.0F &&
+           frames[k - 1].kd_hip[0] == 1.0F) {
       ++damping;
       --k;
     }
-    EXPECT_GT(damping, 50) << "board " << b << ": damping frames after SIGINT (0.5 s at up to 500 Hz)";
+    EXPECT_GT(damping, 50) << "board " << b
+                           << ": damping frames after SIGINT (0.5 s at up to 500 Hz)";
     ASSERT_GT(k, 0U);
     EXPECT_EQ(frames[k - 1].kp_hip[0], 30.0F) << "board " << b << ": active before SIGINT";
   }
@@ -310,7 +324,8 @@ TEST(HwBridgeProcess, MissingDeviceIsASetupErrorNamingThePath) {
   const std::string config = test::WriteEmulatedConfig(dir);  // no emulator is started
   const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/tvmpc_hw_bridge";
   {
-    Child bridge({bin, "--config", config, "--domain", std::to_string(test::TestDomain(57))}, dir + "/bridge.log");
+    Child bridge({bin, "--config", config, "--domain", std::to_string(test::TestDomain(57))},
+                 dir + "/bridge.log");
     EXPECT_EQ(bridge.WaitExit(20.0), 1);
   }
   const std::string log = ReadFile(dir + "/bridge.log");
@@ -320,7 +335,8 @@ TEST(HwBridgeProcess, MissingDeviceIsASetupErrorNamingThePath) {
 
 TEST(HwBridgeProcess, DryRunNeverEnablesTheMotors) {
   Rig rig("dry", 101, true);
-  ASSERT_TRUE(rig.WaitForBridge(20.0)) << "bridge not discovered; see " << rig.dir() << "/bridge.log";
+  ASSERT_TRUE(rig.WaitForBridge(20.0))
+      << "bridge not discovered; see " << rig.dir() << "/bridge.log";
   rig.StartCommands(StandCommand);
   msg::LowState s{};
   ASSERT_TRUE(rig.LatestState(0.2, &s));

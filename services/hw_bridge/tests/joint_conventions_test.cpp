@@ -34,9 +34,9 @@ TEST(JointConventions, HandComputedFrontRight) {
   c.leg_enabled[0] = true;
   SpineCommand frame{};
   ToBoardCommand(conv, c, 0, &frame);
-  EXPECT_NEAR(frame.q_des_abad[0], -0.1, 1e-6);                      // sign −1
-  EXPECT_NEAR(frame.q_des_hip[0], -0.3 + kPi / 2.0, 1e-6);           // sign −1, offset +π/2
-  EXPECT_NEAR(frame.q_des_knee[0], 1.6 / -0.6429 + 4.35, 1e-5);      // scale −0.6429, offset 4.35
+  EXPECT_NEAR(frame.q_des_abad[0], -0.1, 1e-6);                  // sign −1
+  EXPECT_NEAR(frame.q_des_hip[0], -0.3 + kPi / 2.0, 1e-6);       // sign −1, offset +π/2
+  EXPECT_NEAR(frame.q_des_knee[0], 1.6 / -0.6429 + 4.35, 1e-5);  // scale −0.6429, offset 4.35
   EXPECT_NEAR(frame.tau_abad_ff[0], -2.0, 1e-6);
   EXPECT_NEAR(frame.tau_hip_ff[0], 3.0, 1e-6);
   EXPECT_NEAR(frame.tau_knee_ff[0], 10.0 * -0.6429, 1e-5);
@@ -68,7 +68,8 @@ TEST(JointConventions, RoundTripEveryLeg) {
       FromBoardCommand(conv, frame, b, &back);
     }
     for (int i = 0; i < kNumJoints; ++i) {
-      EXPECT_NEAR(back.q_des[i], c.q_des[i], 2e-6 * (1 + std::abs(c.q_des[i]) + 5)) << "joint " << i;
+      EXPECT_NEAR(back.q_des[i], c.q_des[i], 2e-6 * (1 + std::abs(c.q_des[i]) + 5))
+          << "joint " << i;
       EXPECT_NEAR(back.qd_des[i], c.qd_des[i], 1e-5) << "joint " << i;
       EXPECT_NEAR(back.kp[i], c.kp[i], 1e-4) << "joint " << i;
       EXPECT_NEAR(back.kd[i], c.kd[i], 1e-5) << "joint " << i;
@@ -121,7 +122,8 @@ TEST(JointConventions, BoardPdEqualsRobotPd) {
         const int i = 3 * leg + j;
         const double tau_board = kp[j][slot] * (q_des[j][slot] - qb[j][slot]) +
                                  kd[j][slot] * (qd_des[j][slot] - qdb[j][slot]) + tau[j][slot];
-        const double tau_robot = c.kp[i] * (c.q_des[i] - m.q[i]) + c.kd[i] * (c.qd_des[i] - m.qd[i]) + c.tau_ff[i];
+        const double tau_robot =
+            c.kp[i] * (c.q_des[i] - m.q[i]) + c.kd[i] * (c.qd_des[i] - m.qd[i]) + c.tau_ff[i];
         EXPECT_NEAR(tau_board / conv.Scale(leg, j), tau_robot, 1e-3 * (1.0 + std::abs(tau_robot)))
             << "leg " << leg << " joint " << j;
       }

@@ -1,4 +1,5 @@
-// MIP packets: hand-computed checksum and bytes, split packets, corruption, garbage, frame conversion.
+// MIP packets: hand-computed checksum and bytes, split packets, corruption, garbage, frame
+// conversion.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -119,7 +120,8 @@ TEST(MipProtocol, GarbageAndFakeSyncBetweenPackets) {
 }
 
 TEST(MipProtocol, OtherDescriptorSetIsSkipped) {
-  std::vector<uint8_t> p = {0x75, 0x65, 0x01, 0x02, 0x02, 0xF1};  // base command set, one empty field
+  std::vector<uint8_t> p = {0x75, 0x65, 0x01,
+                            0x02, 0x02, 0xF1};  // base command set, one empty field
   const uint16_t c = MipChecksum(p.data(), p.size());
   p.push_back(static_cast<uint8_t>(c >> 8));
   p.push_back(static_cast<uint8_t>(c));
@@ -144,13 +146,15 @@ TEST(ImuConversion, LevelBodyGivesGravityUpAndRoundTrips) {
 
   std::mt19937 rng(5);
   std::normal_distribution<double> n(0.0, 1.0);
-  for (const auto direction : {QuaternionDirection::kSensorToNed, QuaternionDirection::kNedToSensor}) {
+  for (const auto direction :
+       {QuaternionDirection::kSensorToNed, QuaternionDirection::kNedToSensor}) {
     config.quaternion_direction = direction;
     for (int k = 0; k < 20; ++k) {
       const Eigen::Quaterniond q = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized();
       const Eigen::Vector3d w(n(rng), n(rng), n(rng));
       const Eigen::Vector3d a(n(rng), n(rng), 9.8 + n(rng));
-      const ImuMeasurement back = ConvertMipSample(config, emulator::MipSampleFromBody(config, q, w, a));
+      const ImuMeasurement back =
+          ConvertMipSample(config, emulator::MipSampleFromBody(config, q, w, a));
       EXPECT_LT(back.q_WB.angularDistance(q), 1e-5);
       EXPECT_LT((back.omega_B - w).norm(), 1e-5);
       EXPECT_LT((back.accel_B - a).norm(), 1e-4);

@@ -42,7 +42,8 @@ TEST(MsgTranslation, LowStateBitsAndValues) {
   s = BridgeLowState{};
   s.estop = s.motor_fault = s.cmd_bad_checksum = true;
   ToMsg(s, &m);
-  EXPECT_EQ(m.status_flags, msg::kLowStateEstop | msg::kLowStateMotorFault | msg::kLowStateCmdBadChecksum);
+  EXPECT_EQ(m.status_flags,
+            msg::kLowStateEstop | msg::kLowStateMotorFault | msg::kLowStateCmdBadChecksum);
 }
 
 TEST(MsgTranslation, EnableRequestNeedsReleasedStopAndExactReason) {

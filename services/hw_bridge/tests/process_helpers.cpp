@@ -64,7 +64,8 @@ std::string WriteEmulatedConfig(const std::string& dir) {
   std::string text = ReadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
   auto replace = [&text](const std::string& from, const std::string& to) {
     const auto at = text.find(from);
-    if (at == std::string::npos) throw std::runtime_error("configs/hw_bridge.yaml lacks '" + from + "'");
+    if (at == std::string::npos)
+      throw std::runtime_error("configs/hw_bridge.yaml lacks '" + from + "'");
     text.replace(at, from.size(), to);
   };
   replace("transport: spidev", "transport: emulator-socket");

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers of the multi-process tests: a child process that is always stopped, file reading, and the bridge
-// config for emulated devices derived from configs/hw_bridge.yaml.
+// Helpers of the multi-process tests: a child process that is always stopped, file reading, and the
+// bridge config for emulated devices derived from configs/hw_bridge.yaml.
 #include <sys/types.h>
 
 #include <string>
@@ -8,8 +8,8 @@
 
 namespace tvmpc::hw::test {
 
-// A child process (fork + execv, stderr to log_path) that is sent SIGTERM, then SIGKILL after 3 s, and
-// reaped when this object dies — also when a test assertion fails.
+// A child process (fork + execv, stderr to log_path) that is sent SIGTERM, then SIGKILL after 3 s,
+// and reaped when this object dies — also when a test assertion fails.
 class Child {
  public:
   Child(std::vector<std::string> argv, const std::string& log_path);
@@ -27,8 +27,9 @@ class Child {
 
 std::string ReadFile(const std::string& path);
 
-// Writes dir/hw_bridge.yaml: configs/hw_bridge.yaml with transport emulator-socket, sockets and IMU link in
-// `dir`, cmd_timeout_s 0.05 and enable_ramp_s 0.2. Returns its path. Throws if the template changed shape.
+// Writes dir/hw_bridge.yaml: configs/hw_bridge.yaml with transport emulator-socket, sockets and IMU
+// link in `dir`, cmd_timeout_s 0.05 and enable_ramp_s 0.2. Returns its path. Throws if the template
+// changed shape.
 std::string WriteEmulatedConfig(const std::string& dir);
 
 // Waits up to timeout_s for `path` to exist.

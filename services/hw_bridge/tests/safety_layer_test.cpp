@@ -1,4 +1,5 @@
-// Safety layer: watchdog, e-stop, rejection of bad commands, ramp, latching, dry run, no allocation.
+// Safety layer: watchdog, e-stop, rejection of bad commands, ramp, latching, dry run, no
+// allocation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,7 +31,8 @@ LowCommand StandCommand() {
 
 struct Harness {
   explicit Harness(SafetyConfig config) : layer(config) {
-    for (int i = 0; i < kNumJoints; ++i) measured.q[i] = (i % 3 == 2) ? 1.6 : ((i % 3 == 1) ? -0.8 : 0.0);
+    for (int i = 0; i < kNumJoints; ++i)
+      measured.q[i] = (i % 3 == 2) ? 1.6 : ((i % 3 == 1) ? -0.8 : 0.0);
   }
   // One tick; `command` is sent this tick when not null.
   SafetyOutputs Tick(const LowCommand* command, bool enable = false) {
@@ -175,7 +177,8 @@ TEST(SafetyLayer, BadCommandsAreRejectedAndNeverUsed) {
     const SafetyOutputs out = h.Tick(&bad);
     ExpectDamping(out, config);
     for (int i = 0; i < kNumJoints; ++i) {
-      EXPECT_TRUE(std::isfinite(out.commands.q_des[i]) && std::isfinite(out.commands.tau_ff[i])) << test.name;
+      EXPECT_TRUE(std::isfinite(out.commands.q_des[i]) && std::isfinite(out.commands.tau_ff[i]))
+          << test.name;
     }
     EXPECT_EQ(h.layer.counters().commands_rejected, 1U) << test.name;
     EXPECT_NE(out.faults & (fault::kInvalidCommand | fault::kBadChecksum), 0U) << test.name;

@@ -1,5 +1,6 @@
-// SpineDevice + bridge core against emulated boards over socketpair(SOCK_SEQPACKET), the same byte frames as
-// on the real SPI bus. Frame records of the emulator prove what was written to the "hardware".
+// SpineDevice + bridge core against emulated boards over socketpair(SOCK_SEQPACKET), the same byte
+// frames as on the real SPI bus. Frame records of the emulator prove what was written to the
+// "hardware".
 #include <gtest/gtest.h>
 
 #include <sys/socket.h>
@@ -30,24 +31,27 @@ class EmulatedRig {
   EmulatedRig() {
     for (int b = 0; b < kNumBoards; ++b) {
       int fds[2];
-      if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) != 0) throw std::runtime_error("socketpair");
+      if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) != 0)
+        throw std::runtime_error("socketpair");
       bridge_fds_[static_cast<size_t>(b)] = fds[0];
       emu_fds_[static_cast<size_t>(b)] = fds[1];
-      boards_[static_cast<size_t>(b)] =
-          std::make_unique<emulator::SpineBoardEmulator>(b, conventions_, emulator::MotorModelConfig{}, FoldedPose());
+      boards_[static_cast<size_t>(b)] = std::make_unique<emulator::SpineBoardEmulator>(
+          b, conventions_, emulator::MotorModelConfig{}, FoldedPose());
     }
-    device_ = std::make_unique<SpineDevice>(conventions_, [this](int b) -> std::unique_ptr<SpiTransport> {
-      return std::make_unique<SocketTransport>(bridge_fds_[static_cast<size_t>(b)], 200);
-    });
+    device_ =
+        std::make_unique<SpineDevice>(conventions_, [this](int b) -> std::unique_ptr<SpiTransport> {
+          return std::make_unique<SocketTransport>(bridge_fds_[static_cast<size_t>(b)], 200);
+        });
     for (int b = 0; b < kNumBoards; ++b) {
       threads_[static_cast<size_t>(b)] = std::thread([this, b] {
-        while (emulator::ServeOneTransfer(emu_fds_[static_cast<size_t>(b)], boards_[static_cast<size_t>(b)].get())) {
+        while (emulator::ServeOneTransfer(emu_fds_[static_cast<size_t>(b)],
+                                          boards_[static_cast<size_t>(b)].get())) {
         }
       });
     }
   }
-  // Deactivates (motors-off frame), closes the bridge side and joins the emulator threads; afterwards the
-  // frame records can be read.
+  // Deactivates (motors-off frame), closes the bridge side and joins the emulator threads;
+  // afterwards the frame records can be read.
   void Stop() {
     if (!device_) return;
     device_->Deactivate();
@@ -130,8 +134,8 @@ TEST(SpineDevice, CorruptReplyMarksBoardInvalid) {
   EXPECT_EQ(rig.device().counters().consecutive_failures[1], 0U);
 }
 
-// Core + device + emulated boards: a bad command in the middle of a stream is never written; the frames
-// after it are damping frames.
+// Core + device + emulated boards: a bad command in the middle of a stream is never written; the
+// frames after it are damping frames.
 TEST(SpineDevice, BadCommandNeverReachesTheBoards) {
   EmulatedRig rig;
   rig.device().Configure();
@@ -141,7 +145,8 @@ TEST(SpineDevice, BadCommandNeverReachesTheBoards) {
   HwBridgeCore core(safety);
   LowCommand good;
   for (int i = 0; i < kNumJoints; ++i) {
-    good.motors[static_cast<size_t>(i)] = {1, (i % 3 == 1) ? -1.4 : (i % 3 == 2 ? 2.7 : 0.0), 0.0, 20.0, 0.5, 1.0};
+    good.motors[static_cast<size_t>(i)] = {
+        1, (i % 3 == 1) ? -1.4 : (i % 3 == 2 ? 2.7 : 0.0), 0.0, 20.0, 0.5, 1.0};
   }
   good.checksum_ok = true;
   LowCommand bad = good;

@@ -8,21 +8,22 @@
 namespace tvmpc::hw {
 namespace {
 
-// Host-order word i of a wire frame (undo the 16-bit byte swap by hand, independently of SwapBytePairs).
+// Host-order word i of a wire frame (undo the 16-bit byte swap by hand, independently of
+// SwapBytePairs).
 uint32_t WireWord(const uint8_t* bytes, int i) {
   const uint8_t* w = bytes + 4 * i;
   // wire = [b1 b0 b3 b2] of little-endian host bytes [b0 b1 b2 b3]
-  return static_cast<uint32_t>(w[1]) | (static_cast<uint32_t>(w[0]) << 8) | (static_cast<uint32_t>(w[3]) << 16) |
-         (static_cast<uint32_t>(w[2]) << 24);
+  return static_cast<uint32_t>(w[1]) | (static_cast<uint32_t>(w[0]) << 8) |
+         (static_cast<uint32_t>(w[3]) << 16) | (static_cast<uint32_t>(w[2]) << 24);
 }
 
 TEST(SpineFrames, CommandMatchesHandComputedWords) {
   SpineCommand c{};
-  c.q_des_abad[0] = 1.0F;     // word 0  = 0x3F800000
-  c.q_des_abad[1] = -2.0F;    // word 1  = 0xC0000000
-  c.tau_knee_ff[1] = 0.5F;    // word 29 = 0x3F000000
-  c.flags[0] = 1;             // word 30 = 0x00000001
-  c.checksum = 12345;         // ignored: recomputed
+  c.q_des_abad[0] = 1.0F;   // word 0  = 0x3F800000
+  c.q_des_abad[1] = -2.0F;  // word 1  = 0xC0000000
+  c.tau_knee_ff[1] = 0.5F;  // word 29 = 0x3F000000
+  c.flags[0] = 1;           // word 30 = 0x00000001
+  c.checksum = 12345;       // ignored: recomputed
   uint8_t bytes[kSpineCommandBytes];
   PackSpineCommand(c, bytes);
   // word 0 host bytes 00 00 80 3F, swapped on the wire: 00 00 3F 80
@@ -51,9 +52,9 @@ TEST(SpineFrames, CommandMatchesHandComputedWords) {
 
 TEST(SpineFrames, DataMatchesHandComputedWordsAndDetectsCorruption) {
   SpineData d{};
-  d.q_abad[0] = 1.0F;     // word 0  = 0x3F800000
-  d.qd_knee[1] = 0.25F;   // word 11 = 0x3E800000
-  d.flags[1] = 0x10000;   // word 13 = 0x00010000
+  d.q_abad[0] = 1.0F;    // word 0  = 0x3F800000
+  d.qd_knee[1] = 0.25F;  // word 11 = 0x3E800000
+  d.flags[1] = 0x10000;  // word 13 = 0x00010000
   uint8_t bytes[kSpineDataBytes];
   PackSpineData(d, bytes);
   // 0x3F800000 ^ 0x3E800000 ^ 0x00010000 = 0x01010000
@@ -67,7 +68,8 @@ TEST(SpineFrames, DataMatchesHandComputedWordsAndDetectsCorruption) {
     uint8_t corrupted[kSpineDataBytes];
     std::memcpy(corrupted, bytes, sizeof(bytes));
     corrupted[i] ^= 0x04;
-    EXPECT_FALSE(UnpackSpineData(corrupted, &back)) << "flipped bit in byte " << i << " not detected";
+    EXPECT_FALSE(UnpackSpineData(corrupted, &back))
+        << "flipped bit in byte " << i << " not detected";
   }
 }
 

@@ -1,8 +1,9 @@
 // Swap test: the hardware bridge (on emulated devices) and the simulator bridge expose the same bus
-// interface — the low_state writer and the low_cmd reader have the same topic names, type names and QoS
-// (reliability, durability, history, deadline, as seen by a remote participant through discovery), and
-// both tick at their configured rate, which is the same in configs/hw_bridge.yaml and configs/sim_bridge.yaml.
-// Each bridge runs alone on its own DDS domain, with the shipped config; every process is stopped by RAII.
+// interface — the low_state writer and the low_cmd reader have the same topic names, type names and
+// QoS (reliability, durability, history, deadline, as seen by a remote participant through
+// discovery), and both tick at their configured rate, which is the same in configs/hw_bridge.yaml
+// and configs/sim_bridge.yaml. Each bridge runs alone on its own DDS domain, with the shipped
+// config; every process is stopped by RAII.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -35,15 +36,16 @@ struct EndpointSignature {
 };
 
 bool operator==(const EndpointSignature& a, const EndpointSignature& b) {
-  return a.topic_name == b.topic_name && a.type_name == b.type_name && a.reliability == b.reliability &&
-         a.durability == b.durability && a.history_kind == b.history_kind && a.history_depth == b.history_depth &&
+  return a.topic_name == b.topic_name && a.type_name == b.type_name &&
+         a.reliability == b.reliability && a.durability == b.durability &&
+         a.history_kind == b.history_kind && a.history_depth == b.history_depth &&
          a.deadline_ns == b.deadline_ns;
 }
 
 std::ostream& operator<<(std::ostream& os, const EndpointSignature& s) {
   return os << s.topic_name << " [" << s.type_name << "] reliability=" << s.reliability
-            << " durability=" << s.durability << " history=" << s.history_kind << "/" << s.history_depth
-            << " deadline_ns=" << s.deadline_ns;
+            << " durability=" << s.durability << " history=" << s.history_kind << "/"
+            << s.history_depth << " deadline_ns=" << s.deadline_ns;
 }
 
 EndpointSignature FromQos(const dds_qos_t* qos) {
@@ -82,8 +84,10 @@ struct BridgeSignature {
   dds::Participant participant(domain);
   dds::Topic<msg::LowState> state_topic(participant, msg::TopicName("mc", msg::topic::kLowState));
   dds::Topic<msg::LowCmd> cmd_topic(participant, msg::TopicName("mc", msg::topic::kLowCmd));
-  dds::Reader<msg::LowState> reader(participant, state_topic, dds::TopicQos(msg::topic::kLowState, false, false));
-  dds::Writer<msg::LowCmd> writer(participant, cmd_topic, dds::TopicQos(msg::topic::kLowCmd, false, true));
+  dds::Reader<msg::LowState> reader(participant, state_topic,
+                                    dds::TopicQos(msg::topic::kLowState, false, false));
+  dds::Writer<msg::LowCmd> writer(participant, cmd_topic,
+                                  dds::TopicQos(msg::topic::kLowCmd, false, true));
   if (!reader.WaitForWriters(1, 30'000'000'000) || !writer.WaitForReaders(1, 10'000'000'000)) {
     return ::testing::AssertionFailure() << "bridge not discovered on domain " << domain;
   }
@@ -115,7 +119,8 @@ struct BridgeSignature {
   const auto t0 = Clock::now();
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   if (!wait_sample(1.0)) return ::testing::AssertionFailure() << "low_state stopped";
-  out->tick_rate_hz = static_cast<double>(s.tick - tick0) / std::chrono::duration<double>(Clock::now() - t0).count();
+  out->tick_rate_hz = static_cast<double>(s.tick - tick0) /
+                      std::chrono::duration<double>(Clock::now() - t0).count();
   return ::testing::AssertionSuccess();
 }
 
@@ -124,22 +129,27 @@ class SwapTest : public ::testing::Test {
   void SetUp() override {
     dir_ = "/tmp/tvmpc_hw_swap_" + std::to_string(::getpid());
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
-    ::setenv("CYCLONEDDS_URI", ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
+    ::setenv("CYCLONEDDS_URI",
+             ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
   }
   void TearDown() override {
     if (!HasFailure()) std::system(("rm -rf " + dir_).c_str());
   }
 
-  // The hardware bridge, shipped config with only the device paths/transport changed, on emulated devices.
+  // The hardware bridge, shipped config with only the device paths/transport changed, on emulated
+  // devices.
   ::testing::AssertionResult ProbeHardwareBridge(BridgeSignature* out) {
     const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/";
     const std::string config = test::WriteEmulatedConfig(dir_);
-    test::Child emulator({bin + "tvmpc_hw_emulator", "--config", config, "--ready-file", dir_ + "/ready"},
-                         dir_ + "/emulator.log");
-    if (!test::WaitForFile(dir_ + "/ready", 10.0)) return ::testing::AssertionFailure() << "emulator not ready";
+    test::Child emulator(
+        {bin + "tvmpc_hw_emulator", "--config", config, "--ready-file", dir_ + "/ready"},
+        dir_ + "/emulator.log");
+    if (!test::WaitForFile(dir_ + "/ready", 10.0))
+      return ::testing::AssertionFailure() << "emulator not ready";
     const unsigned domain = test::TestDomain(11);
-    test::Child bridge({bin + "tvmpc_hw_bridge", "--config", config, "--domain", std::to_string(domain)},
-                       dir_ + "/hw_bridge.log");
+    test::Child bridge(
+        {bin + "tvmpc_hw_bridge", "--config", config, "--domain", std::to_string(domain)},
+        dir_ + "/hw_bridge.log");
     return ProbeBridge(domain, out);
   }
 
@@ -149,29 +159,36 @@ class SwapTest : public ::testing::Test {
 TEST_F(SwapTest, HardwareBridgeOffersTheBusQos) {
   BridgeSignature hw;
   ASSERT_TRUE(ProbeHardwareBridge(&hw));
-  EndpointSignature expected_writer = FromQos(dds::Qos(dds::TopicQos(msg::topic::kLowState, false, true)).get());
+  EndpointSignature expected_writer =
+      FromQos(dds::Qos(dds::TopicQos(msg::topic::kLowState, false, true)).get());
   expected_writer.topic_name = "rt/mc/low_state";
   expected_writer.type_name = "tvmpc_msgs::msg::dds_::LowState_";
-  EndpointSignature expected_reader = FromQos(dds::Qos(dds::TopicQos(msg::topic::kLowCmd, false, false)).get());
+  EndpointSignature expected_reader =
+      FromQos(dds::Qos(dds::TopicQos(msg::topic::kLowCmd, false, false)).get());
   expected_reader.topic_name = "rt/mc/low_cmd";
   expected_reader.type_name = "tvmpc_msgs::msg::dds_::LowCmd_";
   EXPECT_EQ(hw.low_state_writer, expected_writer);
   EXPECT_EQ(hw.low_cmd_reader, expected_reader);
-  const auto hw_cfg = config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
+  const auto hw_cfg =
+      config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
   const double rate_hz = hw_cfg.Get<double>("rate_hz");
-  // Functional bound only (a wrong period would be off by integer factors); the machine is shared by many
-  // builds, so the measured rate is printed, not held to the configured value.
+  // Functional bound only (a wrong period would be off by integer factors); the machine is shared
+  // by many builds, so the measured rate is printed, not held to the configured value.
   EXPECT_GT(hw.tick_rate_hz, 0.4 * rate_hz);
   EXPECT_LT(hw.tick_rate_hz, 1.2 * rate_hz);
-  std::printf("hw_bridge low_state tick rate %.1f Hz (configured %.1f Hz)\n", hw.tick_rate_hz, rate_hz);
+  std::printf("hw_bridge low_state tick rate %.1f Hz (configured %.1f Hz)\n", hw.tick_rate_hz,
+              rate_hz);
 }
 
 TEST_F(SwapTest, SimulatorAndHardwareBridgeAreInterchangeable) {
   const std::string sim_bin = std::string(TVMPC_BINARY_DIR) + "/sim_bridge/tvmpc_sim_bridge";
-  if (::access(sim_bin.c_str(), X_OK) != 0) GTEST_SKIP() << "tvmpc_sim_bridge not built yet: " << sim_bin;
+  if (::access(sim_bin.c_str(), X_OK) != 0)
+    GTEST_SKIP() << "tvmpc_sim_bridge not built yet: " << sim_bin;
   // Same rate in the shipped configs.
-  const auto hw_cfg = config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
-  const auto sim_cfg = config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml");
+  const auto hw_cfg =
+      config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/hw_bridge.yaml");
+  const auto sim_cfg =
+      config::Node::LoadFile(std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml");
   const double hw_rate_hz = hw_cfg.Get<double>("rate_hz");
   const double sim_tick_s = sim_cfg.Child("time").Get<double>("tick_s");
   EXPECT_NEAR(hw_rate_hz * sim_tick_s, 1.0, 1e-9);
@@ -181,9 +198,10 @@ TEST_F(SwapTest, SimulatorAndHardwareBridgeAreInterchangeable) {
   BridgeSignature sim;
   {
     const unsigned domain = test::TestDomain(23);
-    test::Child bridge({sim_bin, "--config", std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml",
-                        "--domain", std::to_string(domain)},
-                       dir_ + "/sim_bridge.log");
+    test::Child bridge(
+        {sim_bin, "--config", std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml",
+         "--domain", std::to_string(domain)},
+        dir_ + "/sim_bridge.log");
     ASSERT_TRUE(ProbeBridge(domain, &sim)) << "see " << dir_ << "/sim_bridge.log";
   }
   EXPECT_EQ(hw.low_state_writer, sim.low_state_writer);
@@ -192,8 +210,8 @@ TEST_F(SwapTest, SimulatorAndHardwareBridgeAreInterchangeable) {
     EXPECT_GT(rate, 0.4 * hw_rate_hz);
     EXPECT_LT(rate, 1.2 * hw_rate_hz);
   }
-  std::printf("low_state tick rate: hw_bridge %.1f Hz, sim_bridge %.1f Hz (configured %.1f Hz)\n", hw.tick_rate_hz,
-              sim.tick_rate_hz, hw_rate_hz);
+  std::printf("low_state tick rate: hw_bridge %.1f Hz, sim_bridge %.1f Hz (configured %.1f Hz)\n",
+              hw.tick_rate_hz, sim.tick_rate_hz, hw_rate_hz);
 }
 
 }  // namespace
