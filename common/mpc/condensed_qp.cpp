@@ -39,7 +39,7 @@ bool BuildCondensedQp(const SrbmParams& params, const State& weights_diagonal, d
   for (int k = 0; k < N; ++k) {
     if (!x_lin[k].allFinite() || !x_ref[k + 1].allFinite()) return false;
     LinearizeSrbm(params, x_lin[k], schedule.foot_position_world[k], schedule.in_contact[k], &continuous);
-    DiscretizeZoh(continuous, schedule.dt_s, &ws->discrete[k]);
+    DiscretizeSrbmZoh(continuous, schedule.dt_s, &ws->discrete[k]);
     ws->var_offset[k + 1] = ws->var_offset[k] + 3 * StanceCount(schedule, k);
     ws->row_offset[k + 1] = ws->row_offset[k] + kRowsPerFoot * StanceCount(schedule, k);
     BdReduced& bd = ws->bd[k];

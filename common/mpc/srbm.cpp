@@ -170,4 +170,62 @@ void DiscretizeZoh(const ContinuousModel& model, double dt_s, DiscreteModel* dis
   discrete->cd = Psi * model.c;
 }
 
+void DiscretizeSrbmZoh(const ContinuousModel& model, double dt_s, DiscreteModel* discrete) {
+  constexpr int kTerms = 14;
+  const Eigen::Matrix4d Fq = model.A.block<4, 4>(kQuat, kQuat);
+  if ((Fq * dt_s).cwiseAbs().rowwise().sum().maxCoeff() > 0.5) {
+    DiscretizeZoh(model, dt_s, discrete);
+    return;
+  }
+  const Eigen::Matrix<double, 4, 9> E = model.A.block<4, 9>(kQuat, 0);
+  const Eigen::Matrix3d G = model.A.block<3, 3>(kMom, kPos);
+  const double t = dt_s;
+  Matrix13& Phi = discrete->Ad;
+  Matrix13 Psi;
+  // (p, v, L) rows: e^{Zt} = I + Z t + Z² t²/2, ∫ = I t + Z t²/2 + Z² t³/6, with Z² having G in the (L, v) block.
+  Phi.setZero();
+  Psi.setZero();
+  Phi.topLeftCorner<9, 9>().setIdentity();
+  Psi.topLeftCorner<9, 9>().diagonal().setConstant(t);
+  Phi.block<3, 3>(kPos, kVel).diagonal().setConstant(t);
+  Psi.block<3, 3>(kPos, kVel).diagonal().setConstant(t * t / 2);
+  Phi.block<3, 3>(kMom, kPos) = G * t;
+  Psi.block<3, 3>(kMom, kPos) = G * (t * t / 2);
+  Phi.block<3, 3>(kMom, kVel) = G * (t * t / 2);
+  Psi.block<3, 3>(kMom, kVel) = G * (t * t * t / 6);
+  // Quaternion rows: R_k = [X_k, F_q^k] (q rows of A^k); Φ_q = Σ R_k t^k/k!, Ψ_q = Σ R_k t^{k+1}/(k+1)!.
+  Eigen::Matrix<double, 4, 9> X = Eigen::Matrix<double, 4, 9>::Zero();
+  Eigen::Matrix4d Fk = Eigen::Matrix4d::Identity();  // F_q^k
+  Eigen::Matrix<double, 4, 9> phi_x = Eigen::Matrix<double, 4, 9>::Zero();
+  Eigen::Matrix<double, 4, 9> psi_x = Eigen::Matrix<double, 4, 9>::Zero();
+  Eigen::Matrix4d phi_q = Eigen::Matrix4d::Identity();
+  Eigen::Matrix4d psi_q = t * Eigen::Matrix4d::Identity();
+  double coeff = 1.0;  // t^k / k!
+  for (int k = 1; k <= kTerms; ++k) {
+    // X_k = X_{k−1} Z + F_q^{k−1} E, where X Z = [X_L G, X_p, 0] in (p, v, L) columns.
+    Eigen::Matrix<double, 4, 9> Xn;
+    Xn.leftCols<3>().noalias() = X.rightCols<3>() * G;
+    Xn.middleCols<3>(3) = X.leftCols<3>();
+    Xn.rightCols<3>().setZero();
+    Xn.noalias() += Fk * E;
+    X = Xn;
+    const Eigen::Matrix4d Fn = Fk * Fq;
+    Fk = Fn;
+    coeff *= t / k;
+    const double coeff_int = coeff * t / (k + 1);
+    phi_x += coeff * X;
+    psi_x += coeff_int * X;
+    phi_q += coeff * Fk;
+    psi_q += coeff_int * Fk;
+  }
+  Phi.block<4, 9>(kQuat, 0) = phi_x;
+  Phi.block<4, 4>(kQuat, kQuat) = phi_q;
+  Psi.block<4, 9>(kQuat, 0) = psi_x;
+  Psi.block<4, 4>(kQuat, kQuat) = psi_q;
+  // B has rows only in v and L; c only in v and q.
+  discrete->Bd.noalias() = Psi.middleCols<6>(kVel) * model.B.middleRows<6>(kVel);
+  discrete->cd.noalias() = Psi.middleCols<3>(kVel) * model.c.segment<3>(kVel);
+  discrete->cd.noalias() += Psi.middleCols<4>(kQuat) * model.c.segment<4>(kQuat);
+}
+
 }  // namespace tvmpc::mpc

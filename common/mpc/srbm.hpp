@@ -80,8 +80,14 @@ struct DiscreteModel {
   State cd;
 };
 // Exact ZOH: exp([[A, B, c],[0, 0, 0]] dt) = [[Φ, Ψ B, Ψ c],[0, I, ...]] with Φ = e^{A dt}, Ψ = ∫₀^dt e^{A s} ds.
-// Φ and Ψ come from a Taylor series of A dt/2^s (‖·‖∞ ≤ 0.5, 12 terms, truncation < 1e-14 relative) followed by s
+// Φ and Ψ come from a Taylor series of A dt/2^s (‖·‖∞ ≤ 0.5, 10 terms, truncation < 1e-11 relative) followed by s
 // squarings Φ(2h) = Φ(h)², Ψ(2h) = (I + Φ(h)) Ψ(h). Only the 13×13 blocks are formed, not the 26×26 matrix.
 void DiscretizeZoh(const ContinuousModel& model, double dt_s, DiscreteModel* discrete);
+
+// The same exact ZOH for a model with the SRBM's structure (as built by LinearizeSrbm: ṗ = v, v̇ = 0, L̇ = G p,
+// q̇ = E (p, v, L) + F_q q), about 10× cheaper: the (p, v, L) block is nilpotent (Z³ = 0) so its exponential is a
+// closed-form polynomial, and only the 4 quaternion rows are summed as a series, X_k = X_{k−1} Z + F_q^{k−1} E.
+// Falls back to DiscretizeZoh when ‖F_q dt‖∞ > 0.5 (spins faster than ~20 rad/s at dt = 0.026 s).
+void DiscretizeSrbmZoh(const ContinuousModel& model, double dt_s, DiscreteModel* discrete);
 
 }  // namespace tvmpc::mpc

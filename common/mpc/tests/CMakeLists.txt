@@ -3,3 +3,8 @@ tvmpc_test(mpc_tests
   SOURCES test_support.cpp srbm_test.cpp condensed_qp_test.cpp heuristics_test.cpp closed_loop_test.cpp
           no_allocation_test.cpp
   DEPS tvmpc_mpc LABELS unit TIMEOUT 120)
+
+# The convex-MPC baseline's tests (engineer "gait"): a separate binary, it replaces operator new.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/convex_mpc_test.cpp)
+  tvmpc_test(convex_mpc_tests SOURCES convex_mpc_test.cpp test_support.cpp DEPS tvmpc_mpc LABELS unit TIMEOUT 60)
+endif()

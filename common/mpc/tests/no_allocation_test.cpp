@@ -82,41 +82,30 @@ TEST(NoAllocation, UpdateAndHeuristicsAfterWarmUp) {
 
   TvMpcConfig config;
   TvMpc mpc(config);
-  testing::TestGaitSpec spec;
-  spec.pattern = testing::TestPattern::kTrot;
-  testing::TestGait gait(spec);
-  LocomotionCommand cmd;
-  cmd.velocity_world = Eigen::Vector3d(0.5, 0, 0);
-  cmd.yaw_rate_rad_s = 0.5;
-  testing::FootholdCommand fc;
-  fc.velocity_world = cmd.velocity_world;
-  fc.yaw_rate_rad_s = cmd.yaw_rate_rad_s;
-  State x = MakeState(config.body, Eigen::Vector3d(0, 0, 0.29), Eigen::Vector3d::Zero(),
-                      Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero());
+  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.5, 0, 0), 0.5);
   PlannerInput input;
   PlannerOutput output;
-  const TerrainPlane ground;
-  long counted = 0;
+  long in_update = 0;
+  long in_prepare = 0;  // the walking heuristic (eq. 30) and the test's schedule helper
   int ok = 0;
   for (int step = 0; step < 60; ++step) {
-    const double t = step * config.dt_s;
-    input.measured = testing::ToMeasured(config.body, x);
-    gait.Fill(t, x, fc, config.horizon, config.dt_s, &input.schedule);
     const bool measure = step >= 20;  // warm-up: one gait cycle and more
     g_allocations = 0;
     g_counting = measure;
-    WalkingHeuristic(config.body, input.measured, cmd, ground, BodyAlignment::kLevel, config.horizon, config.dt_s,
-                     &input.heuristic);
+    driver.Prepare(step, &input);
+    g_counting = false;
+    in_prepare += g_allocations;
+    g_allocations = 0;
+    g_counting = measure;
     const PlannerStatus status = mpc.Update(input, &output);
     g_counting = false;
-    counted += g_allocations;
+    in_update += g_allocations;
     ok += status == PlannerStatus::kOk ? 1 : 0;
-    x = testing::Integrate(config.body, x, output.forces[0], input.schedule.foot_position_world[0],
-                           input.schedule.in_contact[0], config.dt_s, 4);
-    x.segment<4>(kQuat).normalize();
+    driver.Advance(input, output);
   }
   EXPECT_EQ(ok, 60);
-  EXPECT_EQ(counted, 0) << "allocations in 40 updates after warm-up";
+  EXPECT_EQ(in_prepare, 0) << "allocations in 40 heuristic/schedule fills after warm-up";
+  EXPECT_EQ(in_update, 0) << "allocations in 40 updates after warm-up";
 #endif
 }
 

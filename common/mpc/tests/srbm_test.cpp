@@ -157,6 +157,31 @@ TEST(Srbm, ZohMatchesFineIntegrationOfTheLinearModel) {
   }
 }
 
+TEST(Srbm, StructuredZohEqualsGenericZoh) {
+  const SrbmParams params;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int structured = 0;
+  for (const State& x : SampleStates(params)) {
+    FootPositions feet;
+    for (auto& p : feet) p = Eigen::Vector3d(u(rng), u(rng), 0.1 * u(rng));
+    ContinuousModel model;
+    LinearizeSrbm(params, x, feet, {true, true, false, true}, &model);
+    for (double dt : {0.01, 0.026, 0.05}) {
+      DiscreteModel a;
+      DiscreteModel b;
+      DiscretizeZoh(model, dt, &a);
+      DiscretizeSrbmZoh(model, dt, &b);
+      const double scale = std::max(1.0, a.Ad.norm());
+      EXPECT_LT((a.Ad - b.Ad).norm(), 1e-10 * scale);
+      EXPECT_LT((a.Bd - b.Bd).norm(), 1e-10 * std::max(1.0, a.Bd.norm()));
+      EXPECT_LT((a.cd - b.cd).norm(), 1e-10 * std::max(1.0, a.cd.norm()));
+      if ((model.A.block<4, 4>(kQuat, kQuat) * dt).cwiseAbs().rowwise().sum().maxCoeff() <= 0.5) ++structured;
+    }
+  }
+  EXPECT_GT(structured, 200);  // most samples exercise the structured path, not the fallback
+}
+
 TEST(Srbm, DiscretePredictionConvergesToNonlinearIntegration) {
   // One step of the discrete model linearized at the initial state vs small-step RK4 of eq. (11): r, ṙ, L2 are
   // exact (the model is linear there); the quaternion error is second order in the drift and shrinks with dt.

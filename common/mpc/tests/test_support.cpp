@@ -184,4 +184,37 @@ ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& c
   return log;
 }
 
+namespace {
+TestGaitSpec TrotSpec() {
+  TestGaitSpec spec;
+  spec.pattern = TestPattern::kTrot;
+  return spec;
+}
+}  // namespace
+
+TrotDriver::TrotDriver(const SrbmParams& params, int horizon, double dt_s, const Eigen::Vector3d& velocity_world,
+                       double yaw_rate_rad_s)
+    : params_(params), horizon_(horizon), dt_s_(dt_s), gait_(TrotSpec()) {
+  command_.velocity_world = velocity_world;
+  command_.yaw_rate_rad_s = yaw_rate_rad_s;
+  foothold_.velocity_world = velocity_world;
+  foothold_.yaw_rate_rad_s = yaw_rate_rad_s;
+  x_ = MakeState(params_, Eigen::Vector3d(0, 0, command_.body_height_m), Eigen::Vector3d::Zero(),
+                 Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero());
+}
+
+void TrotDriver::Prepare(int step, PlannerInput* input) {
+  input->restart = false;
+  input->measured = ToMeasured(params_, x_);
+  gait_.Fill(step * dt_s_, x_, foothold_, horizon_, dt_s_, &input->schedule);
+  WalkingHeuristic(params_, input->measured, command_, TerrainPlane(), BodyAlignment::kLevel, horizon_, dt_s_,
+                   &input->heuristic);
+}
+
+void TrotDriver::Advance(const PlannerInput& input, const PlannerOutput& output) {
+  const Input u = output.status == PlannerStatus::kOk ? output.forces[0] : Input::Zero();
+  x_ = Integrate(params_, x_, u, input.schedule.foot_position_world[0], input.schedule.in_contact[0], dt_s_, 4);
+  x_.segment<4>(kQuat).normalize();
+}
+
 }  // namespace tvmpc::mpc::testing

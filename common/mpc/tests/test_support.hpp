@@ -82,6 +82,27 @@ using HeuristicFiller = std::function<void(double t, const State& x, PlannerInpu
 ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command, const State& x0, int steps,
                             const HeuristicFiller& heuristic, int substeps = 8);
 
+// Level-ground trot at a commanded velocity and yaw rate from a standing start, stepped by hand (for tests that
+// time or instrument single Updates): Prepare() fills the planner input for the current state, Advance() applies
+// the first planned forces over one MPC step.
+class TrotDriver {
+ public:
+  TrotDriver(const SrbmParams& params, int horizon, double dt_s, const Eigen::Vector3d& velocity_world,
+             double yaw_rate_rad_s);
+  void Prepare(int step, PlannerInput* input);
+  void Advance(const PlannerInput& input, const PlannerOutput& output);
+  const State& state() const { return x_; }
+
+ private:
+  SrbmParams params_;
+  int horizon_;
+  double dt_s_;
+  TestGait gait_;
+  LocomotionCommand command_;
+  FootholdCommand foothold_;
+  State x_;
+};
+
 // Roll/pitch/yaw (ZYX) of a quaternion [rad].
 Eigen::Vector3d RollPitchYaw(const Eigen::Vector4d& q);
 
