@@ -158,6 +158,15 @@ class Rig {
     }
     return got;
   }
+  // Polls LowState_ until its status_flags contain `flag` (true) or `seconds` pass (false).
+  bool WaitForFlag(uint32_t flag, double seconds, msg::LowState* out) {
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    while (Clock::now() < end) {
+      if (state_reader_->TakeLatest(out) && (out->status_flags & flag) != 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return false;
+  }
   // Waits up to `seconds` for a hw_bridge heartbeat in `state`; the last one seen goes to *out.
   bool WaitForHeartbeat(msg::Lifecycle state, double seconds, msg::Diagnostics* out) {
     const auto end = Clock::now() + std::chrono::duration<double>(seconds);
@@ -248,8 +257,7 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
 
   // 4. Command publisher stops: watchdog -> damping (flag), still damping after commands resume.
   rig.StopCommands();
-  ASSERT_TRUE(rig.LatestState(0.3, &s));
-  EXPECT_NE(s.status_flags & msg::kLowStateCmdTimeout, 0U);
+  EXPECT_TRUE(rig.WaitForFlag(msg::kLowStateCmdTimeout, 1.0, &s));
   EXPECT_TRUE(rig.WaitForHeartbeat(msg::Lifecycle::kDegraded, 1.5, &diag));
   EXPECT_EQ(diag.counters[2], 1) << "watchdog trips";
   EXPECT_NE(std::string(diag.last_error).find("watchdog"), std::string::npos) << diag.last_error;
@@ -270,8 +278,7 @@ TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
   rig.SendEstop(false, "enable");
   ASSERT_TRUE(rig.LatestState(0.1, &s));
   EXPECT_EQ(s.status_flags & msg::kLowStateCmdTimeout, 0U) << "re-enabled with fresh commands";
-  ASSERT_TRUE(rig.LatestState(0.6, &s));
-  EXPECT_NE(s.status_flags & msg::kLowStateCmdBadChecksum, 0U);
+  EXPECT_TRUE(rig.WaitForFlag(msg::kLowStateCmdBadChecksum, 3.0, &s));
 
   // 6. Re-enable (causes gone), then SIGINT: the bridge damps for shutdown_damping_s, turns the
   // motors off

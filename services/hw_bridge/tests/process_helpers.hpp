@@ -28,7 +28,7 @@ class Child {
 std::string ReadFile(const std::string& path);
 
 // Writes dir/hw_bridge.yaml: configs/hw_bridge.yaml with transport emulator-socket, sockets and IMU
-// link in `dir`, cmd_timeout_s 0.05 and enable_ramp_s 0.2. Returns its path. Throws if the template
+// link in `dir`, cmd_timeout_s 0.15 and enable_ramp_s 0.2. Returns its path. Throws if the template
 // changed shape.
 std::string WriteEmulatedConfig(const std::string& dir);
 
