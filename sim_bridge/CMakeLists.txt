@@ -6,9 +6,13 @@ tvmpc_library(tvmpc_sim
   DEPS tvmpc_config urdfdom::urdfdom_model)
 tvmpc_uses_simbody(tvmpc_sim)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
-  add_subdirectory(tests)
-endif()
+# Message translation (core structs <-> DDS types) and the executable.
+tvmpc_library(tvmpc_sim_msgs SOURCES msg_conversion.cpp DEPS tvmpc_sim tvmpc_dds)
+
+add_executable(tvmpc_sim_bridge main.cpp)
+target_link_libraries(tvmpc_sim_bridge PRIVATE tvmpc_sim_msgs tvmpc_service CLI11::CLI11)
+target_compile_definitions(tvmpc_sim_bridge PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tvmpc_warnings(tvmpc_sim_bridge)
 
 if(TVMPC_BUILD_BENCHMARKS)
   add_executable(sim_bench bench/sim_bench.cpp)
@@ -16,3 +20,5 @@ if(TVMPC_BUILD_BENCHMARKS)
   target_compile_definitions(sim_bench PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   tvmpc_warnings(sim_bench)
 endif()
+
+add_subdirectory(tests)
