@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "common/qp/kkt.hpp"
@@ -95,8 +97,16 @@ struct Solver::Impl {
   void Drop(int k);
   // Adds a side to the factorisation without moving x; false if dependent on the active set.
   bool AddToFactorization(int code, int side);
-  // x and u from the active set as equalities: x = L⁻ᵀ(Q1(R⁻ᵀb + Q1ᵀL⁻¹g) − L⁻¹g).
+  // Minimiser of ½xᵀHx + gᵀx subject to the active sides as equalities Nᵀx = b, from the
+  // factorisations: x = L⁻ᵀ(Q1(R⁻ᵀb + Q1ᵀL⁻¹g) − L⁻¹g), u = R⁻¹(R⁻ᵀb + Q1ᵀL⁻¹g). Takes L⁻¹g;
+  // `rhs` (b) is overwritten.
+  void SolveEqualityKkt(const Eigen::VectorXd& transformed_gradient, Eigen::VectorXd* rhs,
+                        Eigen::VectorXd* x_out, Eigen::VectorXd* u_out);
+  // x and u on the current active set with the current g (gt must be L⁻¹g).
   void SolveOnActiveSet();
+  // One step of iterative refinement of x, u on the final active set (residuals from the
+  // original H; matters for ill-conditioned H).
+  void Refine(const Problem& problem);
   void ComputeGradientTransform();  // gt = L⁻¹ g
   // Drops active inequality sides with negative multipliers (recomputing x, u) until none is.
   bool DropNegativeMultipliers(int* iterations);
@@ -136,7 +146,7 @@ struct Solver::Impl {
   Eigen::VectorXi bound_state, row_state;  // current side of each bound/row (0 = inactive)
 
   // Scratch.
-  Eigen::VectorXd x, v, w, z, d1, r, gt, bq, cq, x_prev, delta_prev;
+  Eigen::VectorXd x, v, w, z, d1, r, gt, bq, cq, x_prev, delta_prev, full_x, full_hx, rd, dx, du;
   Eigen::VectorXd kkt_scratch;  // max_n + max_m
 
   WarmStart active_set;  // filled by Solver::active_set() from bound_state/row_state
@@ -145,7 +155,17 @@ struct Solver::Impl {
 };
 
 Solver::Impl::Impl(int max_n_in, int max_m_in, const Settings& settings_in)
-    : max_n(std::max(max_n_in, 0)), max_m(std::max(max_m_in, 0)), settings(settings_in) {
+    : max_n(max_n_in), max_m(max_m_in), settings(settings_in) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("qp::Solver: " + what);
+  };
+  require(max_n >= 0 && max_m >= 0, "max_n and max_m must be >= 0, got " +
+                                        std::to_string(max_n) + ", " + std::to_string(max_m));
+  require(settings.max_iterations > 0, "Settings.max_iterations must be > 0");
+  require(std::isfinite(settings.primal_tolerance) && settings.primal_tolerance > 0.0,
+          "Settings.primal_tolerance must be finite and > 0");
+  require(std::isfinite(settings.dual_tolerance) && settings.dual_tolerance > 0.0,
+          "Settings.dual_tolerance must be finite and > 0");
   free_index.resize(max_n);
   reduced_of.resize(max_n);
   L.resize(max_n, max_n);
@@ -167,7 +187,8 @@ Solver::Impl::Impl(int max_n_in, int max_m_in, const Settings& settings_in)
   u.resize(max_n);
   bound_state.resize(max_n);
   row_state.resize(max_m);
-  for (Eigen::VectorXd* vec : {&x, &v, &w, &z, &d1, &r, &gt, &bq, &cq, &x_prev, &delta_prev}) {
+  for (Eigen::VectorXd* vec : {&x, &v, &w, &z, &d1, &r, &gt, &bq, &cq, &x_prev, &delta_prev,
+                               &full_x, &full_hx, &rd, &dx, &du}) {
     vec->setZero(max_n);
   }
   kkt_scratch.setZero(max_n + max_m);
@@ -204,10 +225,10 @@ bool Solver::Impl::Validate(const Problem& p, const WarmStart* warm) const {
     }
   }
   if (!std::isfinite(zero_or_nan) || max_asym > 1e-9 * std::max(1.0, max_abs)) return false;
+  // A warm start of other sizes (e.g. empty, or from before the problem changed size) is
+  // ignored by Solve(); entries outside {−1, 0, 1, 2} are a caller bug.
   if (warm != nullptr) {
-    const bool empty = warm->bounds_active.size() == 0 && warm->rows_active.size() == 0;
-    if (!empty) {
-      if (warm->bounds_active.size() != pn || warm->rows_active.size() != pm) return false;
+    if (warm->bounds_active.size() == pn && warm->rows_active.size() == pm) {
       for (Eigen::Index j = 0; j < pn; ++j) {
         const int s = warm->bounds_active(j);
         if (s < -1 || s > 2) return false;
@@ -470,26 +491,62 @@ void Solver::Impl::ComputeGradientTransform() {
   L.topLeftCorner(nr, nr).triangularView<Eigen::Lower>().solveInPlace(gg);
 }
 
-void Solver::Impl::SolveOnActiveSet() {
-  auto xx = x.head(nr);
-  if (q == 0) {
-    xx = -gt.head(nr);
-  } else {
-    auto b = bq.head(q);
-    for (int k = 0; k < q; ++k) b(k) = Rhs(act_code(k), act_side(k));
+void Solver::Impl::SolveEqualityKkt(const Eigen::VectorXd& transformed_gradient,
+                                    Eigen::VectorXd* rhs, Eigen::VectorXd* x_out,
+                                    Eigen::VectorXd* u_out) {
+  auto xx = x_out->head(nr);
+  xx = -transformed_gradient.head(nr);
+  if (q > 0) {
+    auto b = rhs->head(q);
     auto Rq = R.topLeftCorner(q, q);
     Rq.triangularView<Eigen::Upper>().transpose().solveInPlace(b);  // b ← R⁻ᵀ b
     auto Q = Q1.topLeftCorner(nr, q);
     auto c = cq.head(q);
-    c.noalias() = Q.transpose() * gt.head(nr);
+    c.noalias() = Q.transpose() * transformed_gradient.head(nr);
     c += b;  // c = R⁻ᵀb + Q1ᵀ L⁻¹g
-    xx = -gt.head(nr);
     xx.noalias() += Q * c;
-    auto uu = u.head(q);
+    auto uu = u_out->head(q);
     uu = c;
     Rq.triangularView<Eigen::Upper>().solveInPlace(uu);
   }
   L.topLeftCorner(nr, nr).triangularView<Eigen::Lower>().transpose().solveInPlace(xx);
+}
+
+void Solver::Impl::SolveOnActiveSet() {
+  for (int k = 0; k < q; ++k) bq(k) = Rhs(act_code(k), act_side(k));
+  SolveEqualityKkt(gt, &bq, &x, &u);
+}
+
+void Solver::Impl::Refine(const Problem& p) {
+  // Stationarity residual rd = (H + ρI)x + g − N u and active-side residual rp = b − Nᵀx, in
+  // reduced coordinates, from the original H; the correction solves the same equality KKT
+  // system with (g, b) := (rd, rp).
+  if (nr == 0) return;
+  for (int j = 0; j < n; ++j) {
+    const int a = reduced_of(j);
+    full_x(j) = a >= 0 ? x(a) : p.lb(j);
+  }
+  auto hx = full_hx.head(n);
+  hx.noalias() = p.H * full_x.head(n);
+  for (int a = 0; a < nr; ++a) {
+    const int j = free_index(a);
+    rd(a) = hx(j) + p.g(j) + (g(a) - g0(a)) + rho * x(a);
+  }
+  for (int k = 0; k < q; ++k) {
+    const int code = act_code(k);
+    const double scaled = Sigma(act_side(k)) * u(k);
+    if (code < nr) {
+      rd(code) -= scaled;
+    } else {
+      const int i = code - nr;
+      for (int e = row_start(i); e < row_start(i + 1); ++e) rd(row_col(e)) -= scaled * row_val(e);
+    }
+    bq(k) = Rhs(code, act_side(k)) - NormalDot(code, act_side(k), x.data());
+  }
+  L.topLeftCorner(nr, nr).triangularView<Eigen::Lower>().solveInPlace(rd.head(nr));
+  SolveEqualityKkt(rd, &bq, &dx, &du);
+  x.head(nr) += dx.head(nr);
+  u.head(q) += du.head(q);
 }
 
 bool Solver::Impl::DropNegativeMultipliers(int* iterations) {
@@ -559,14 +616,14 @@ Status Solver::Impl::RunDual(int* iterations) {
         const double r_floor = kBlockingRatio * std::max(1.0, rr.cwiseAbs().maxCoeff());
         for (int k = 0; k < q; ++k) {
           if (act_side(k) == kEquality || rr(k) <= r_floor) continue;
-          const double ratio = u(k) / rr(k);
+          const double ratio = std::max(u(k), 0.0) / rr(k);  // rounding may leave u(k) ≈ −0
           if (ratio < t1) {
             t1 = ratio;
             block = k;
           }
         }
       }
-      const double t2 = dependent ? kInf : -p_slack / w2;
+      const double t2 = dependent ? kInf : std::max(-p_slack, 0.0) / w2;
       if (block < 0 && dependent) return Status::kInfeasible;
       const double t = std::min(t1, t2);
       if (q > 0) u.head(q) -= t * r.head(q);
@@ -702,8 +759,7 @@ Status Solver::Impl::Solve(const Problem& problem, const WarmStart* warm, Result
   }
   // Warm start: the given sides become active (dependent ones skipped), then sides with
   // multipliers of the wrong sign are dropped until the point is dual feasible.
-  if (warm != nullptr && warm->bounds_active.size() == n && n + m > 0 &&
-      warm->rows_active.size() == m) {
+  if (warm != nullptr && warm->bounds_active.size() == n && warm->rows_active.size() == m) {
     for (int j = 0; j < n; ++j) {
       const int a = reduced_of(j);
       const int s = warm->bounds_active(j);
@@ -729,7 +785,10 @@ Status Solver::Impl::Solve(const Problem& problem, const WarmStart* warm, Result
   } else {
     status = RunDual(&iterations);
   }
-  if (status == Status::kOptimal) SolveOnActiveSet();  // x, u afresh from the final factorisation
+  if (status == Status::kOptimal) {
+    SolveOnActiveSet();  // x, u afresh from the final factorisation, then one refinement step
+    Refine(problem);
+  }
   WriteResult(problem, status, iterations, result);
   return status;
 }

@@ -43,6 +43,7 @@ struct WarmStart {
 };
 
 // Solver with a workspace sized once for problems up to max_n variables and max_m rows.
+// The constructor throws std::invalid_argument for negative sizes or non-positive settings.
 // Solve() does not allocate and does not throw; every outcome is a Status in the Result.
 class Solver {
  public:
@@ -56,7 +57,9 @@ class Solver {
   // Cold solve. `result` vectors are resized only if their size differs from the problem's
   // (size them once to n, m, n for no allocation).
   Status Solve(const Problem& problem, Result* result);
-  // Warm solve from a previous active set (e.g. the last MPC tick).
+  // Warm solve from a previous active set (e.g. the last MPC tick). A WarmStart whose sizes
+  // differ from the problem's (n bounds, m rows) is ignored: the solve is cold. Entries outside
+  // {−1, 0, 1, 2} give kInvalidInput.
   Status Solve(const Problem& problem, const WarmStart& warm, Result* result);
   // The active set at the end of the last solve, for the next warm start.
   const WarmStart& active_set() const;

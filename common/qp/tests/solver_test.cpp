@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 #include "common/qp/kkt.hpp"
 #include "common/qp/solver.hpp"
@@ -121,6 +122,61 @@ TEST(QpSolver, DegenerateProblemsSatisfyKkt) {
       p.lbA(o.num_equalities) = p.ubA(o.num_equalities) = p.lbA(0) + p.lbA(1);
     }
     ExpectKkt(p, SolveChecked(p), "degenerate trial " + std::to_string(trial));
+  }
+}
+
+TEST(QpSolver, ManySeededMixedProblemsSatisfyKkt) {
+  // A sweep over structure: sizes, equalities, fixed variables, duplicated rows, tight sides.
+  std::mt19937 rng(8080);
+  int solved = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    RandomProblemOptions o;
+    o.n = 3 + static_cast<int>(rng() % 40);
+    o.m = static_cast<int>(rng() % (2 * o.n + 1));
+    o.num_equalities = static_cast<int>(rng() % (o.n / 3 + 1));
+    o.num_equalities = std::min(o.num_equalities, o.m);
+    o.num_fixed = static_cast<int>(rng() % 3);
+    o.duplicated_rows = o.m > 4 ? static_cast<int>(rng() % 3) : 0;
+    o.tight_fraction = (rng() % 4) * 0.3;
+    o.bound_fraction = (rng() % 3) * 0.5;
+    const Problem p = RandomProblem(o, &rng);
+    Solver solver(o.n, o.m);
+    Result result;
+    const Status status = solver.Solve(p, &result);
+    // Fixed variables and equalities at x_feas keep every problem feasible.
+    ASSERT_EQ(status, Status::kOptimal) << "trial " << trial << " " << ToString(status);
+    ExpectKkt(p, result, "mixed trial " + std::to_string(trial));
+    ++solved;
+  }
+  EXPECT_EQ(solved, 400);
+}
+
+TEST(QpSolver, IllConditionedHessianSatisfiesKkt) {
+  // H = U diag(1 … 1e-7) Uᵀ: still positive definite (no proximal mode), condition 1e7.
+  std::mt19937 rng(606);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    RandomProblemOptions o;
+    o.n = 30;
+    o.m = 40;
+    o.num_equalities = trial % 2 ? 4 : 0;
+    Problem p = RandomProblem(o, &rng);
+    Eigen::MatrixXd G(o.n, o.n);
+    for (int i = 0; i < o.n; ++i) {
+      for (int j = 0; j < o.n; ++j) G(i, j) = normal(rng);
+    }
+    const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(G).householderQ();
+    const Eigen::VectorXd eig =
+        Eigen::VectorXd::LinSpaced(o.n, 0.0, -7.0).unaryExpr([](double e) { return std::pow(10.0, e); });
+    p.H = U * eig.asDiagonal() * U.transpose();
+    p.H = 0.5 * (p.H + p.H.transpose()).eval();
+    Solver solver(o.n, o.m);
+    Result result;
+    ASSERT_EQ(solver.Solve(p, &result), Status::kOptimal) << "trial " << trial;
+    const KktResiduals res = ComputeKktResiduals(p, result.x, result.y, result.z);
+    EXPECT_LE(res.primal, 1e-8) << "trial " << trial;
+    EXPECT_LE(res.dual, 1e-8) << "trial " << trial;
+    EXPECT_LE(res.complementarity, 1e-8) << "trial " << trial;
   }
 }
 
@@ -255,6 +311,18 @@ TEST(QpSolver, SemidefiniteBoundedProblemsAreSolved) {
   ExpectKkt(p, result, "semidefinite 2d");
   EXPECT_NEAR(result.objective, -5.0, 1e-9);
 
+  // min ½x0² s.t. x0 + x1 = 1 (x1 has no curvature but is fixed by the equality): x = (0, 1).
+  Problem e;
+  e.Resize(2, 1);
+  e.H(0, 0) = 1.0;
+  e.A << 1.0, 1.0;
+  e.lbA << 1.0;
+  e.ubA << 1.0;
+  result = SolveChecked(e);
+  ExpectKkt(e, result, "semidefinite with equality");
+  EXPECT_NEAR(result.x(0), 0.0, 1e-9);
+  EXPECT_NEAR(result.x(1), 1.0, 1e-9);
+
   // Random low-rank H with box bounds on every variable.
   std::mt19937 rng(8);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -320,13 +388,25 @@ TEST(QpSolver, InvalidInputIsRejected) {
   big.H.setIdentity();
   expect_invalid(big, "larger than workspace");
   WarmStart bad_warm;
-  bad_warm.bounds_active = Eigen::VectorXi::Zero(3);
-  bad_warm.rows_active = Eigen::VectorXi::Zero(4);
-  EXPECT_EQ(solver.Solve(good, bad_warm, &result), Status::kInvalidInput);
   bad_warm.bounds_active = Eigen::VectorXi::Constant(6, 5);
+  bad_warm.rows_active = Eigen::VectorXi::Zero(4);
   EXPECT_EQ(solver.Solve(good, bad_warm, &result), Status::kInvalidInput);
   // The solver still works afterwards.
   EXPECT_EQ(solver.Solve(good, &result), Status::kOptimal);
+}
+
+TEST(QpSolver, ConstructorRejectsBadSettings) {
+  EXPECT_THROW(Solver(-1, 3), std::invalid_argument);
+  Settings settings;
+  settings.max_iterations = 0;
+  EXPECT_THROW(Solver(3, 3, settings), std::invalid_argument);
+  settings = Settings{};
+  settings.primal_tolerance = -1.0;
+  EXPECT_THROW(Solver(3, 3, settings), std::invalid_argument);
+  settings = Settings{};
+  settings.dual_tolerance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(Solver(3, 3, settings), std::invalid_argument);
+  EXPECT_NO_THROW(Solver(0, 0));
 }
 
 TEST(QpSolver, WarmStartGivesTheColdAnswer) {
@@ -368,14 +448,21 @@ TEST(QpSolver, WarmStartGivesTheColdAnswer) {
   }
 }
 
-TEST(QpSolver, EmptyWarmStartIsCold) {
+TEST(QpSolver, EmptyOrMismatchedWarmStartIsCold) {
   std::mt19937 rng(6);
   RandomProblemOptions o;
   const Problem p = RandomProblem(o, &rng);
   Solver solver(o.n, o.m);
   Result cold, warm;
   ASSERT_EQ(solver.Solve(p, &cold), Status::kOptimal);
+  ASSERT_GT(cold.iterations, 0);
   ASSERT_EQ(solver.Solve(p, WarmStart{}, &warm), Status::kOptimal);
+  EXPECT_EQ(cold.iterations, warm.iterations);
+  EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-12);
+  WarmStart other_size;
+  other_size.bounds_active = Eigen::VectorXi::Constant(o.n - 1, -1);
+  other_size.rows_active = Eigen::VectorXi::Constant(o.m, 1);
+  ASSERT_EQ(solver.Solve(p, other_size, &warm), Status::kOptimal);
   EXPECT_EQ(cold.iterations, warm.iterations);
   EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-12);
 }
