@@ -11,4 +11,13 @@ endif()
 
 # Core (no DDS): config, gait → heuristic → planner → plan.
 tvmpc_library(tvmpc_planner_core SOURCES planner_config.cpp planner_core.cpp DEPS tvmpc_gait tvmpc_mpc tvmpc_config)
-tvmpc_test(planner_tests SOURCES tests/planner_core_test.cpp DEPS tvmpc_planner_core LABELS unit TIMEOUT 60)
+
+
+# Message translation (DDS types ↔ core structs) and the executable.
+tvmpc_library(tvmpc_planner_translation SOURCES plan_messages.cpp DEPS tvmpc_planner_core tvmpc_dds)
+add_executable(tvmpc_mpc_planner main.cpp)
+target_link_libraries(tvmpc_mpc_planner PRIVATE tvmpc_planner_translation tvmpc_service tvmpc_qp)
+tvmpc_warnings(tvmpc_mpc_planner)
+
+tvmpc_test(planner_tests SOURCES tests/planner_core_test.cpp tests/plan_messages_test.cpp
+           DEPS tvmpc_planner_translation LABELS unit TIMEOUT 60)

@@ -13,8 +13,10 @@
 namespace tvmpc::planner {
 namespace {
 
-std::string ConfigText(const std::string& planner, const std::string& extra = "") {
-  return "planner: " + planner + "\nhorizon: 10\nmpc_period_ticks: 13\ncontrol_rate_hz: 500\n" + extra;
+// Solves are not judged late unless a test asks for it (this machine is shared: timing is not the subject here).
+std::string ConfigText(const std::string& planner, const std::string& extra = "", double late_solve_ms = 1e4) {
+  return "planner: " + planner + "\nhorizon: 10\nmpc_period_ticks: 13\ncontrol_rate_hz: 500\nlate_solve_ms: " +
+         std::to_string(late_solve_ms) + "\n" + extra;
 }
 
 PlannerConfig Load(const std::string& text) { return LoadPlannerConfig(config::Node::FromString(text, "test.yaml")); }
@@ -205,7 +207,7 @@ TEST(PlannerCore, FailedSolvePublishesShiftedPlan) {
 }
 
 TEST(PlannerCore, LateSolveIsDegraded) {
-  PlannerCore core(Load(ConfigText("tv_mpc", "late_solve_ms: 0.000001\n")));
+  PlannerCore core(Load(ConfigText("tv_mpc", "", 1e-6)));
   Outputs out;
   core.Step(StandingInputs(13), &out);
   ASSERT_TRUE(out.plan_ready);
