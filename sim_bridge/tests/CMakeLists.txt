@@ -7,3 +7,7 @@ tvmpc_test(sim_tests
 tvmpc_test(sim_bridge_process_test SOURCES sim_bridge_process_test.cpp
   DEPS tvmpc_dds tvmpc_service LABELS integration TIMEOUT 120)
 add_dependencies(sim_bridge_process_test tvmpc_sim_bridge)
+
+# No heap allocation in the bridge code of the tick after warm-up (counting operator new).
+tvmpc_test(sim_allocation_test SOURCES sim_test_util.cpp sim_allocation_test.cpp
+  DEPS tvmpc_sim tvmpc_allocation_counter LABELS unit TIMEOUT 120)
