@@ -1,0 +1,52 @@
+#pragma once
+// WBIC: the whole-body impulse controller's small QP (Kim et al. 2019, with the paper's eq. 29):
+//   variables  x = [delta_fb (6), delta_f (3 per stance foot)]
+//   min  ½ w_fb |delta_fb|² + ½ w_f |delta_f|²
+//   s.t. floating-base rows of the dynamics
+//          M_f (qdd_cmd + [delta_fb; 0]) + h_f = J_c,f^T (F_r + delta_f)          (6 equalities)
+//        friction pyramid of each stance foot in ITS plane, f_p = R_pl^T f (columns t1, t2, n):
+//          fz_min <= n.f <= fz_max,  |t1.f| <= mu n.f,  |t2.f| <= mu n.f           (5 rows per foot)
+// Output: qdd = qdd_cmd + [delta_fb; 0], f = F_r + delta_f and the joint torques from the joint
+// rows  tau = (M qdd + h - J_c^T f)_joints.
+// One preallocated problem per stance count (0..4 feet), so Solve() never allocates; it never
+// throws and reports the QP outcome as a status.
+#include <array>
+
+#include "common/model/robot_data.hpp"
+#include "common/qp/problem.hpp"
+#include "common/qp/solver.hpp"
+#include "common/wbc/wbc_types.hpp"
+
+namespace tvmpc::wbc {
+
+struct WbicResult {
+  qp::Status qp_status = qp::Status::kInvalidInput;
+  int iterations = 0;
+  model::VelocityVector qdd = model::VelocityVector::Zero();
+  std::array<Eigen::Vector3d, kNumLegs> force_W{};  // zero for swing legs
+  Vector12d tau = Vector12d::Zero();
+};
+
+class Wbic {
+ public:
+  Wbic();
+  // data: ComputeDynamics results (M, h, J_W_foot) at the current state. qdd_cmd: KinWBC
+  // accelerations. Uses command.stance, plane_rotation, mu, force_W and weight_floating_base.
+  qp::Status Solve(const model::RobotData& data, const model::VelocityVector& qdd_cmd, const WbcCommand& command,
+                   const WbcSettings& settings, WbicResult* result);
+
+  // The problem of the last Solve (tests check it against the KKT conditions).
+  const qp::Problem& last_problem() const { return problems_[static_cast<size_t>(last_k_)]; }
+  const qp::Result& last_qp_result() const { return results_[static_cast<size_t>(last_k_)]; }
+
+ private:
+  static constexpr int kRowsPerFoot = 5;
+  std::array<qp::Problem, kNumLegs + 1> problems_;
+  std::array<qp::Result, kNumLegs + 1> results_;
+  qp::Solver solver_;
+  int last_k_ = 0;
+  Eigen::Matrix<double, kNv, kMaxContactRows> Jc_T_;  // stance Jacobians transposed
+  model::VelocityVector generalized_;
+};
+
+}  // namespace tvmpc::wbc
