@@ -1,5 +1,6 @@
 tvmpc_test(model_tests
   SOURCES robot_model_test.cpp kinematics_test.cpp dynamics_test.cpp no_allocation_test.cpp
+          model_config_test.cpp
   DEPS tvmpc_model
   LABELS unit
   TIMEOUT 120)
