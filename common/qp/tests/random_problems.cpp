@@ -6,6 +6,15 @@
 
 namespace tvmpc::qp::testing {
 
+Eigen::MatrixXd RandomGaussianMatrix(int rows, int cols, std::mt19937* rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd M(rows, cols);
+  for (int j = 0; j < cols; ++j) {
+    for (int i = 0; i < rows; ++i) M(i, j) = normal(*rng);
+  }
+  return M;
+}
+
 Problem RandomProblem(const RandomProblemOptions& o, std::mt19937* rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -13,10 +22,7 @@ Problem RandomProblem(const RandomProblemOptions& o, std::mt19937* rng) {
   const int m = o.m;
   Problem p;
   p.Resize(n, m);
-  Eigen::MatrixXd M(n, n);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) M(i, j) = normal(*rng);
-  }
+  const Eigen::MatrixXd M = RandomGaussianMatrix(n, n, rng);
   p.H = M.transpose() * M / n + Eigen::MatrixXd::Identity(n, n);
   Eigen::VectorXd x_feas(n);
   for (int j = 0; j < n; ++j) x_feas(j) = normal(*rng);

@@ -17,6 +17,9 @@ struct RandomProblemOptions {
   int duplicated_rows = 0;      // copies of earlier rows appended in place of the last rows
 };
 
+// rows×cols matrix of independent standard normal entries.
+Eigen::MatrixXd RandomGaussianMatrix(int rows, int cols, std::mt19937* rng);
+
 // H = MᵀM/n + I (condition ≲ 10), g so that the unconstrained minimum is pulled out of the
 // feasible set, rows with one or two finite sides around A·x_feas.
 Problem RandomProblem(const RandomProblemOptions& options, std::mt19937* rng);

@@ -154,17 +154,13 @@ TEST(QpSolver, ManySeededMixedProblemsSatisfyKkt) {
 TEST(QpSolver, IllConditionedHessianSatisfiesKkt) {
   // H = U diag(1 … 1e-7) Uᵀ: still positive definite (no proximal mode), condition 1e7.
   std::mt19937 rng(606);
-  std::normal_distribution<double> normal(0.0, 1.0);
   for (int trial = 0; trial < 10; ++trial) {
     RandomProblemOptions o;
     o.n = 30;
     o.m = 40;
     o.num_equalities = trial % 2 ? 4 : 0;
     Problem p = RandomProblem(o, &rng);
-    Eigen::MatrixXd G(o.n, o.n);
-    for (int i = 0; i < o.n; ++i) {
-      for (int j = 0; j < o.n; ++j) G(i, j) = normal(rng);
-    }
+    const Eigen::MatrixXd G = testing::RandomGaussianMatrix(o.n, o.n, &rng);
     const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(G).householderQ();
     const Eigen::VectorXd eig =
         Eigen::VectorXd::LinSpaced(o.n, 0.0, -7.0).unaryExpr([](double e) { return std::pow(10.0, e); });
@@ -325,17 +321,13 @@ TEST(QpSolver, SemidefiniteBoundedProblemsAreSolved) {
 
   // Random low-rank H with box bounds on every variable.
   std::mt19937 rng(8);
-  std::normal_distribution<double> normal(0.0, 1.0);
   for (int trial = 0; trial < 4; ++trial) {
     RandomProblemOptions o;
     o.n = 10;
     o.m = 6;
     o.bound_fraction = 1.0;
     Problem q = RandomProblem(o, &rng);
-    Eigen::MatrixXd B(10, 4);
-    for (int i = 0; i < 10; ++i) {
-      for (int j = 0; j < 4; ++j) B(i, j) = normal(rng);
-    }
+    const Eigen::MatrixXd B = testing::RandomGaussianMatrix(10, 4, &rng);
     q.H = B * B.transpose();
     ExpectKkt(q, SolveChecked(q), "low-rank trial " + std::to_string(trial));
   }
