@@ -25,3 +25,9 @@ tvmpc_test(planner_process_tests SOURCES tests/planner_process_test.cpp DEPS tvm
 if(TARGET planner_process_tests)
   add_dependencies(planner_process_tests tvmpc_mpc_planner)
 endif()
+
+if(TVMPC_BUILD_BENCHMARKS)
+  add_executable(planner_bench bench/planner_bench.cpp)
+  target_link_libraries(planner_bench PRIVATE tvmpc_planner_core benchmark::benchmark)
+  tvmpc_warnings(planner_bench)
+endif()
