@@ -19,6 +19,7 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -130,18 +131,33 @@ int Run(const Options& opt) {
       q_WB.conjugate() * Eigen::Vector3d(0.0, 0.0, cfg.imu.gravity_m_s2);
   const MipImuSample sample = MipSampleFromBody(cfg.imu, q_WB, Eigen::Vector3d::Zero(), accel_B);
   uint64_t imu_ticks = 0;
-  bool running = true;
-  while (running) {
+  // On SIGINT/SIGTERM keep serving connected bridges for up to kDrainS so that a bridge stopped at
+  // the same time (launcher teardown) can still send its damping and motors-off frames.
+  constexpr double kDrainS = 2.0;
+  bool stopping = false;
+  auto stop_deadline = std::chrono::steady_clock::now();
+  while (true) {
+    if (stopping && ((client_fds[0] < 0 && client_fds[1] < 0) ||
+                     std::chrono::steady_clock::now() > stop_deadline)) {
+      break;
+    }
     std::array<pollfd, 6> fds{};
     fds[0] = {sig_fd, POLLIN, 0};
     fds[1] = {timer_fd, POLLIN, 0};
     for (int b = 0; b < kNumBoards; ++b) {
       const auto bi = static_cast<size_t>(b);
-      fds[2 + bi] = {listen_fds[bi], POLLIN, 0};
+      fds[2 + bi] = {stopping ? -1 : listen_fds[bi], POLLIN, 0};
       fds[4 + bi] = {client_fds[bi], POLLIN, 0};  // fd -1 is ignored by poll
     }
-    if (::poll(fds.data(), fds.size(), 1000) < 0 && errno != EINTR) break;
-    if (fds[0].revents & POLLIN) running = false;
+    if (::poll(fds.data(), fds.size(), 100) < 0 && errno != EINTR) break;
+    if (fds[0].revents & POLLIN) {
+      signalfd_siginfo info;
+      if (::read(sig_fd, &info, sizeof(info)) < 0 || stopping) break;  // a second signal: exit now
+      stopping = true;
+      stop_deadline = std::chrono::steady_clock::now() +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(kDrainS));
+    }
     if (fds[1].revents & POLLIN) {
       uint64_t expirations = 0;
       if (::read(timer_fd, &expirations, sizeof(expirations)) == sizeof(expirations)) {
@@ -203,6 +219,12 @@ int main(int argc, char** argv) {
                  "random bytes before every 10th packet");
   app.add_option("--imu-roll-rad", opt.imu_roll_rad, "static body roll reported by the IMU");
   app.add_option("--seed", opt.seed, "seed of the garbage bytes");
+  std::string ignored_robot;
+  unsigned ignored_domain = 0;
+  app.add_option("--robot", ignored_robot,
+                 "accepted for the launcher; the emulator is not on the bus");
+  app.add_option("--domain", ignored_domain,
+                 "accepted for the launcher; the emulator is not on the bus");
   CLI11_PARSE(app, argc, argv);
   try {
     return tvmpc::hw::emulator::Run(opt);

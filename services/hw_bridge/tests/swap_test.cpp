@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -212,6 +213,53 @@ TEST_F(SwapTest, SimulatorAndHardwareBridgeAreInterchangeable) {
   }
   std::printf("low_state tick rate: hw_bridge %.1f Hz, sim_bridge %.1f Hz (configured %.1f Hz)\n",
               hw.tick_rate_hz, sim.tick_rate_hz, hw_rate_hz);
+}
+
+// The same composition, started through deploy/launch once with the simulator and once with the
+// hardware bridge on emulated devices (the only difference is the bridge entry), offers the same
+// bus interface.
+TEST_F(SwapTest, SameCompositionThroughTheLauncher) {
+  const std::string repo = TVMPC_SOURCE_DIR;
+  const std::string build = TVMPC_BINARY_DIR;
+  if (::access((build + "/sim_bridge/tvmpc_sim_bridge").c_str(), X_OK) != 0) {
+    GTEST_SKIP() << "tvmpc_sim_bridge not built yet";
+  }
+  if (::access((build + "/services/probe/tvmpc_probe").c_str(), X_OK) != 0) {
+    GTEST_SKIP() << "tvmpc_probe (needed by the launcher for heartbeats) not built";
+  }
+  const std::string hw_config = test::WriteEmulatedConfig(dir_);
+  const std::string header =
+      "name: swap\ndescription: bridge swap test\ndds_profile: "
+      "configs/dds/loopback.xml\nprocesses:\n";
+  const std::string sim_entry =
+      "  - name: sim_bridge\n    executable: sim_bridge/tvmpc_sim_bridge\n"
+      "    config: configs/sim_bridge.yaml\n";
+  const std::string hw_entries =
+      "  - name: hw_emulator\n    executable: services/hw_bridge/tvmpc_hw_emulator\n"
+      "    config: " +
+      hw_config +
+      "\n    common_args: false\n    ready: none\n"
+      "  - name: hw_bridge\n    executable: services/hw_bridge/tvmpc_hw_bridge\n"
+      "    config: " +
+      hw_config + "\n";
+  BridgeSignature signatures[2];
+  const std::string entries[2] = {sim_entry, hw_entries};
+  for (int variant = 0; variant < 2; ++variant) {
+    const std::string composition = dir_ + "/swap_" + std::to_string(variant) + ".yaml";
+    std::ofstream(composition) << header << entries[variant];
+    const unsigned domain = test::TestDomain(31 + variant);
+    test::Child launcher({repo + "/deploy/launch", composition, "--build-dir", build, "--domain",
+                          std::to_string(domain), "--timeout", "90"},
+                         dir_ + "/launch_" + std::to_string(variant) + ".log");
+    ASSERT_TRUE(ProbeBridge(domain, &signatures[variant]))
+        << "see " << dir_ << "/launch_" << variant << ".log";
+    launcher.Signal(SIGINT);
+    EXPECT_EQ(launcher.WaitExit(20.0), 130) << "launcher teardown after Ctrl-C";
+  }
+  EXPECT_EQ(signatures[0].low_state_writer, signatures[1].low_state_writer);
+  EXPECT_EQ(signatures[0].low_cmd_reader, signatures[1].low_cmd_reader);
+  std::printf("through the launcher: sim_bridge %.1f Hz, hw_bridge %.1f Hz\n",
+              signatures[0].tick_rate_hz, signatures[1].tick_rate_hz);
 }
 
 }  // namespace
