@@ -87,7 +87,7 @@ struct Solver::Impl {
   double Sigma(int side) const { return side == kUpper ? -1.0 : 1.0; }
   double Rhs(int code, int side) const;
   double NormalDot(int code, int side, const double* vec) const;
-  // v = L⁻¹ n for the side; returns ‖v‖².
+  // v = L⁻¹ n for the side (zero above v_start); returns ‖v‖².
   double SolveNormal(int code, int side);
 
   // --- active-set factorisation ---
@@ -148,6 +148,7 @@ struct Solver::Impl {
   // Scratch.
   Eigen::VectorXd x, v, w, z, d1, r, gt, bq, cq, x_prev, delta_prev, full_x, full_hx, rd, dx, du;
   Eigen::VectorXd kkt_scratch;  // max_n + max_m
+  int v_start = 0;
 
   WarmStart active_set;  // filled by Solver::active_set() from bound_state/row_state
   Eigen::VectorXi last_bound_state, last_row_state;
@@ -395,6 +396,7 @@ double Solver::Impl::SolveNormal(int code, int side) {
   v.head(start).setZero();
   auto seg = v.segment(start, nr - start);
   L.block(start, start, nr - start, nr - start).triangularView<Eigen::Lower>().solveInPlace(seg);
+  v_start = start;
   return seg.squaredNorm();
 }
 
@@ -405,7 +407,9 @@ double Solver::Impl::Project() {
   if (q == 0) return ww.squaredNorm();
   auto Q = Q1.topLeftCorner(nr, q);
   auto dd = d1.head(q);
-  dd.noalias() = Q.transpose() * vv;
+  // v is zero above v_start (the first nonzero of the normal): skip those rows of Q1.
+  const int tail = nr - v_start;
+  dd.noalias() = Q.bottomRows(tail).transpose() * vv.tail(tail);
   ww.noalias() -= Q * dd;
   const double v2 = vv.squaredNorm();
   double w2 = ww.squaredNorm();
