@@ -3,6 +3,8 @@
 //   constant command (the PD target never changes), and a command that changes every tick (stand PD with
 //   a 1 Hz hip sway, what a controller does), for each integrator setting; plus the deviation of each
 //   variant's trunk trajectory from a tight-accuracy reference run (CPodes, accuracy 1e-5).
+// RTF is simulated time / CPU time of this process (wall-clock RTF in brackets; the machine is shared).
+// Figures are recorded in docs/simulator.md.
 // Usage: sim_bench [seconds_of_sim_time=4]
 #include <chrono>
 #include <cmath>

@@ -380,3 +380,41 @@ TEST(SimCore, PushMovesTheStandingRobotSideways) {
 
 }  // namespace
 }  // namespace tvmpc::sim
+
+namespace tvmpc::sim {
+namespace {
+
+// Geared rotors (optional): the reflected inertia slows a joint's response to a torque step.
+// One knee driven by a pure feed-forward torque from rest, robot held in the air (no terrain):
+// with rotors the knee's initial acceleration is several times smaller.
+double KneeAccelerationFromRest(bool rotors) {
+  SimConfig c = testing::TestConfig();
+  c.rotors.enabled = rotors;
+  c.integrator.method = IntegratorMethod::kRungeKuttaMerson;
+  SimCore sim(c, Terrain{});
+  Eigen::Matrix<double, kNumJoints, 1> q;
+  for (int j = 0; j < kNumJoints; ++j) q[j] = kStandQ[j % 3];
+  EXPECT_TRUE(sim.ResetToPose(Eigen::Vector3d(0, 0, 5), Eigen::Quaterniond::Identity(), q));
+  LowCmdInput cmd = HoldCommand(kStandQ, 0.0, 0.0);
+  cmd.joints[2].tau = 1.0;  // FR knee, N*m
+  sim.SubmitCommand(cmd);
+  EXPECT_EQ(sim.Step(), StepStatus::kOk);  // 2 ms
+  GroundTruthOutput gt;
+  sim.GetGroundTruth(&gt);
+  return gt.dq[2] / 0.002;
+}
+
+TEST(SimCore, GearedRotorsAddReflectedInertia) {
+  const double without = KneeAccelerationFromRest(false);
+  const double with = KneeAccelerationFromRest(true);
+  std::printf("knee acceleration from 1 N*m: %.1f rad/s^2 without rotors, %.1f with\n", without, with);
+  EXPECT_GT(without, 0.0);
+  EXPECT_GT(with, 0.0);
+  // Added effective inertia ~ 9.33^2 * 63e-6 = 5.5e-3 kg m^2 (the shank's own is ~5.7e-4). The joint's
+  // dry friction (0.2 N*m, tanh-smoothed) eats part of the 1 N*m at low speed: 30 % tolerance.
+  const double added = 1.0 / with - 1.0 / without;
+  EXPECT_NEAR(added, 9.33 * 9.33 * 63e-6, 0.3 * 9.33 * 9.33 * 63e-6);
+}
+
+}  // namespace
+}  // namespace tvmpc::sim
