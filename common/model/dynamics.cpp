@@ -234,6 +234,9 @@ void CentroidalFromMassMatrix(const RobotModel& model, RobotData& d, const Vecto
   const Vector3d angular_B = d.M.middleRows<3>(kVBaseAngular) * v;  // about the trunk origin
   d.v_W_com = momentum_W / model.total_mass_kg;
   d.L_W_com = d.R_W_body[0] * angular_B - (d.p_W_com - d.p_W_body[0]).cross(momentum_W);
+  // Composite inertia about the trunk origin, shifted to the CoM (parallel axis).
+  const Matrix3d c = Skew(d.R_W_body[0].transpose() * (d.p_W_com - d.p_W_body[0]));
+  d.I_B_com = d.inertia_composite[0].topLeftCorner<3, 3>() - model.total_mass_kg * c * c.transpose();
 }
 
 }  // namespace

@@ -38,7 +38,8 @@ ModelStatus InverseDynamics(const RobotModel& model, RobotData& data, const Vect
 ModelStatus ComputeFootJacobians(const RobotModel& model, RobotData& data, const VectorRef& q,
                                  const VectorRef& v);
 // Everything a whole-body controller needs per tick, with one kinematics pass: M, h, g,
-// foot Jacobians and Jdot*v, CoM position/velocity and centroidal angular momentum.
+// foot Jacobians and Jdot*v, CoM position/velocity, centroidal angular momentum and the
+// locked inertia about the CoM (I_B_com).
 ModelStatus ComputeDynamics(const RobotModel& model, RobotData& data, const VectorRef& q,
                             const VectorRef& v);
 

@@ -40,6 +40,9 @@ struct RobotData {
   Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();    // whole-robot CoM [m]
   Eigen::Vector3d v_W_com = Eigen::Vector3d::Zero();    // [m/s]
   Eigen::Vector3d L_W_com = Eigen::Vector3d::Zero();    // angular momentum about CoM [kg m^2/s]
+  // Locked (composite) rotational inertia of the whole robot about its CoM, trunk axes [kg m^2]:
+  // the single-rigid-body inertia of the current pose, e.g. for the MPC's body model.
+  Eigen::Matrix3d I_B_com = Eigen::Matrix3d::Zero();
 
   // --- Scratch (valid only inside one call) ---
   std::array<Eigen::Matrix3d, kNumBodies> E_parent;  // parent -> link coordinate rotation

@@ -23,7 +23,7 @@ class DynamicsTest : public ::testing::Test {
 TEST_F(DynamicsTest, MatchesSimbody) {
   SimbodyQuadruped sim(model_);
   RandomState rs(21);
-  double worst_M = 0.0, worst_h = 0.0, worst_g = 0.0, worst_com = 0.0, worst_L = 0.0;
+  double worst_M = 0.0, worst_h = 0.0, worst_g = 0.0, worst_com = 0.0, worst_L = 0.0;  // com: CoM + I_B_com
   for (int i = 0; i < kSamples; ++i) {
     const ConfigVector q = rs.Config();
     const VelocityVector v = rs.Velocity();
@@ -34,6 +34,8 @@ TEST_F(DynamicsTest, MatchesSimbody) {
     worst_com = std::max(worst_com, RelativeError(data_.p_W_com, sim.CenterOfMass()));
     worst_L = std::max(worst_L, RelativeError(data_.L_W_com, sim.CentralAngularMomentum()));
     worst_L = std::max(worst_L, RelativeError(model_.total_mass_kg * data_.v_W_com, sim.LinearMomentum()));
+    const Eigen::Matrix3d& R = data_.R_W_body[0];
+    worst_com = std::max(worst_com, RelativeError(R * data_.I_B_com * R.transpose(), sim.CentralInertiaInGround()));
     sim.Set(q, VelocityVector::Zero());
     worst_g = std::max(worst_g, RelativeError(data_.g, sim.Bias()));
   }
@@ -134,6 +136,18 @@ TEST_F(DynamicsTest, CenterOfMassVelocityMatchesFiniteDifference) {
     ASSERT_EQ(ComputeDynamics(model_, data_, q, v), ModelStatus::kOk);
     EXPECT_LT(RelativeError((plus.p_W_com - minus.p_W_com) / (2 * h), data_.v_W_com), 1e-8);
   }
+}
+
+TEST_F(DynamicsTest, StandingLockedInertiaIsPlausible) {
+  // Stand pose: legs add to the trunk's own inertia; pitch/yaw dominate roll (long body).
+  const ConfigVector q = NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
+  ASSERT_EQ(ComputeDynamics(model_, data_, q, VelocityVector::Zero()), ModelStatus::kOk);
+  const Eigen::Vector3d diag = data_.I_B_com.diagonal();
+  std::printf("stand-pose locked inertia about CoM: diag %.4f %.4f %.4f kg m^2\n", diag.x(), diag.y(), diag.z());
+  EXPECT_GT(diag.x(), model_.bodies[0].inertia_com_kgm2(0, 0));
+  EXPECT_GT(diag.y(), diag.x());
+  EXPECT_GT(diag.z(), diag.x());
+  EXPECT_LT((data_.I_B_com - data_.I_B_com.transpose()).cwiseAbs().maxCoeff(), 1e-15);
 }
 
 TEST_F(DynamicsTest, StandingPoseContactPointsOnGround) {

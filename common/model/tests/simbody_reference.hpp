@@ -94,6 +94,14 @@ class SimbodyQuadruped {
 
   Eigen::Vector3d CenterOfMass() { return ToEigen(matter_.calcSystemMassCenterLocationInGround(state_)); }
   Eigen::Vector3d CentralAngularMomentum() { return ToEigen(matter_.calcSystemCentralMomentum(state_)[0]); }
+  // Whole-robot rotational inertia about the CoM, in ground axes.
+  Eigen::Matrix3d CentralInertiaInGround() {
+    const SimTK::Mat33 I = matter_.calcSystemMassPropertiesInGround(state_).calcCentralInertia().toMat33();
+    Eigen::Matrix3d out;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) out(r, c) = I(r, c);
+    return out;
+  }
   Eigen::Vector3d LinearMomentum() { return ToEigen(matter_.calcSystemCentralMomentum(state_)[1]); }
 
  private:
