@@ -19,26 +19,28 @@ void CondensedQpSize(const HorizonSchedule& schedule, int* num_variables, int* n
 }
 
 bool BuildCondensedQp(const SrbmParams& params, const State& weights_diagonal, double force_weight,
-                      const HorizonSchedule& schedule, const State& x0, const State* x_lin, const State* x_ref,
-                      CondensedQpWorkspace* ws, qp::Problem* problem) {
+                      const HorizonSchedule& schedule, const State& x0, const State* x_lin,
+                      const State* x_ref, CondensedQpWorkspace* ws, qp::Problem* problem) {
   const int N = schedule.horizon;
   if (N < 1 || N > kMaxHorizon || !(schedule.dt_s > 0) || !x0.allFinite()) return false;
   int n = 0;
   int m = 0;
   CondensedQpSize(schedule, &n, &m);
   if (problem->num_variables() != n || problem->num_constraints() != m || problem->H.rows() != n ||
-      problem->H.cols() != n || problem->lb.size() != n || problem->ub.size() != n || problem->lbA.size() != m ||
-      problem->ubA.size() != m || problem->A.cols() != n) {
+      problem->H.cols() != n || problem->lb.size() != n || problem->ub.size() != n ||
+      problem->lbA.size() != m || problem->ubA.size() != m || problem->A.cols() != n) {
     return false;
   }
 
-  // Linearize and discretize each step on its reference (eq. 20–23); keep only the stance columns of Bd.
+  // Linearize and discretize each step on its reference (eq. 20–23); keep only the stance columns
+  // of Bd.
   ContinuousModel continuous;
   ws->var_offset[0] = 0;
   ws->row_offset[0] = 0;
   for (int k = 0; k < N; ++k) {
     if (!x_lin[k].allFinite() || !x_ref[k + 1].allFinite()) return false;
-    LinearizeSrbm(params, x_lin[k], schedule.foot_position_world[k], schedule.in_contact[k], &continuous);
+    LinearizeSrbm(params, x_lin[k], schedule.foot_position_world[k], schedule.in_contact[k],
+                  &continuous);
     DiscretizeSrbmZoh(continuous, schedule.dt_s, &ws->discrete[k]);
     ws->var_offset[k + 1] = ws->var_offset[k] + 3 * StanceCount(schedule, k);
     ws->row_offset[k + 1] = ws->row_offset[k] + kRowsPerFoot * StanceCount(schedule, k);
@@ -125,8 +127,9 @@ bool BuildCondensedQp(const SrbmParams& params, const State& weights_diagonal, d
   return problem->H.allFinite() && problem->g.allFinite();
 }
 
-void RolloutCondensed(const HorizonSchedule& schedule, const CondensedQpWorkspace& ws, const State& x0,
-                      const Eigen::Ref<const Eigen::VectorXd>& u_qp, Input* forces, State* states) {
+void RolloutCondensed(const HorizonSchedule& schedule, const CondensedQpWorkspace& ws,
+                      const State& x0, const Eigen::Ref<const Eigen::VectorXd>& u_qp, Input* forces,
+                      State* states) {
   states[0] = x0;
   for (int k = 0; k < schedule.horizon; ++k) {
     Input& u = forces[k];

@@ -1,10 +1,11 @@
 #pragma once
-// Linearize → discretize → condense: builds the dense QP of eq. (24–28) with swing-foot forces eliminated and the
-// per-foot rotated friction pyramids of eq. (15–16). Free functions over a preallocated workspace; no allocation
-// once the qp::Problem has the right size, no throw.
+// Linearize → discretize → condense: builds the dense QP of eq. (24–28) with swing-foot forces
+// eliminated and the per-foot rotated friction pyramids of eq. (15–16). Free functions over a
+// preallocated workspace; no allocation once the qp::Problem has the right size, no throw.
 //
-// QP variables U: for each step k = 0..N−1, the world-frame forces of the legs in contact at k, in leg order
-// (3 per stance leg). Rows of A: for each stance leg of each step, 5 rows on the plane-frame force p = R_plᵀ f:
+// QP variables U: for each step k = 0..N−1, the world-frame forces of the legs in contact at k, in
+// leg order (3 per stance leg). Rows of A: for each stance leg of each step, 5 rows on the
+// plane-frame force p = R_plᵀ f:
 //   p_x − μ p_z ≤ 0,  p_x + μ p_z ≥ 0,  p_y − μ p_z ≤ 0,  p_y + μ p_z ≥ 0,  0 ≤ p_z ≤ f_z,max.
 #include <array>
 
@@ -23,30 +24,33 @@ using BdReduced = Eigen::Matrix<double, kStateSize, Eigen::Dynamic, 0, kStateSiz
 // Scratch for one horizon; lives in the planner, sized at construction.
 struct CondensedQpWorkspace {
   std::array<DiscreteModel, kMaxHorizon> discrete;
-  std::array<BdReduced, kMaxHorizon> bd;               // Bd_k restricted to the stance legs' columns
-  std::array<int, kMaxHorizon + 1> var_offset{};       // first QP variable of step k; [N] = total
-  std::array<int, kMaxHorizon + 1> row_offset{};       // first constraint row of step k; [N] = total
-  std::array<State, kMaxHorizon + 1> free_response;    // x̄: trajectory with U = 0 (A_qp x0 + C_qp)
-  std::array<State, kMaxHorizon + 1> costate;          // λ of the gradient recursion
-  std::array<Matrix13, kMaxHorizon + 1> cost_to_go;    // P_m = L + Ad_mᵀ P_{m+1} Ad_m
+  std::array<BdReduced, kMaxHorizon> bd;             // Bd_k restricted to the stance legs' columns
+  std::array<int, kMaxHorizon + 1> var_offset{};     // first QP variable of step k; [N] = total
+  std::array<int, kMaxHorizon + 1> row_offset{};     // first constraint row of step k; [N] = total
+  std::array<State, kMaxHorizon + 1> free_response;  // x̄: trajectory with U = 0 (A_qp x0 + C_qp)
+  std::array<State, kMaxHorizon + 1> costate;        // λ of the gradient recursion
+  std::array<Matrix13, kMaxHorizon + 1> cost_to_go;  // P_m = L + Ad_mᵀ P_{m+1} Ad_m
 };
 
 // Number of QP variables / rows a schedule produces (to size the Problem before BuildCondensedQp).
 void CondensedQpSize(const HorizonSchedule& schedule, int* num_variables, int* num_rows);
 
-// Builds the QP for initial state x0, linearization points x_lin[0..N−1] (the model of step n is linearized at
-// x_lin[n] with the foot positions of step n) and tracking reference x_ref[1..N] (x_ref[0] unused).
-// `problem` must already be Resize()d to CondensedQpSize (checked: returns false otherwise, and on NaN input).
-// Cost: Σ_{i=1..N} ‖x_i − x_ref[i]‖²_L + Σ_k ‖u_k‖²_K, so H = 2(B_qpᵀ L B_qp + K), g = 2 B_qpᵀ L (x̄ − X*).
-// H and g are built in O(N) 13×13 products plus O(N²) (13×13)(13×n_k) products by backward recursions
-// (cost-to-go P and costate λ) instead of forming B_qp.
+// Builds the QP for initial state x0, linearization points x_lin[0..N−1] (the model of step n is
+// linearized at x_lin[n] with the foot positions of step n) and tracking reference x_ref[1..N]
+// (x_ref[0] unused). `problem` must already be Resize()d to CondensedQpSize (checked: returns false
+// otherwise, and on NaN input). Cost: Σ_{i=1..N} ‖x_i − x_ref[i]‖²_L + Σ_k ‖u_k‖²_K, so H = 2(B_qpᵀ
+// L B_qp + K), g = 2 B_qpᵀ L (x̄ − X*). H and g are built in O(N) 13×13 products plus O(N²)
+// (13×13)(13×n_k) products by backward recursions (cost-to-go P and costate λ) instead of forming
+// B_qp.
 bool BuildCondensedQp(const SrbmParams& params, const State& weights_diagonal, double force_weight,
-                      const HorizonSchedule& schedule, const State& x0, const State* x_lin, const State* x_ref,
-                      CondensedQpWorkspace* ws, qp::Problem* problem);
+                      const HorizonSchedule& schedule, const State& x0, const State* x_lin,
+                      const State* x_ref, CondensedQpWorkspace* ws, qp::Problem* problem);
 
-// Predicted states x_1..x_N from the discrete models of the last BuildCondensedQp and a QP solution `u_qp`
-// (size = num variables); writes the full 12-force inputs (zeros for swing legs) and states[0] = x0.
-void RolloutCondensed(const HorizonSchedule& schedule, const CondensedQpWorkspace& ws, const State& x0,
-                      const Eigen::Ref<const Eigen::VectorXd>& u_qp, Input* forces, State* states);
+// Predicted states x_1..x_N from the discrete models of the last BuildCondensedQp and a QP solution
+// `u_qp` (size = num variables); writes the full 12-force inputs (zeros for swing legs) and
+// states[0] = x0.
+void RolloutCondensed(const HorizonSchedule& schedule, const CondensedQpWorkspace& ws,
+                      const State& x0, const Eigen::Ref<const Eigen::VectorXd>& u_qp, Input* forces,
+                      State* states);
 
 }  // namespace tvmpc::mpc

@@ -55,10 +55,11 @@ double HeadingYaw(const Eigen::Quaterniond& q) {
   return std::atan2(R(1, 0), R(0, 0));
 }
 
-Eigen::Quaterniond PlaneAlignedOrientation(const Eigen::Vector3d& normal, double yaw_rad, double roll_rad,
-                                           double pitch_rad) {
+Eigen::Quaterniond PlaneAlignedOrientation(const Eigen::Vector3d& normal, double yaw_rad,
+                                           double roll_rad, double pitch_rad) {
   const Eigen::AngleAxisd yaw(yaw_rad, Eigen::Vector3d::UnitZ());
-  const Eigen::Vector3d n_h = yaw.inverse() * normal.normalized();  // the normal in the heading frame
+  const Eigen::Vector3d n_h =
+      yaw.inverse() * normal.normalized();  // the normal in the heading frame
   const double plane_roll = -std::asin(std::clamp(n_h.y(), -1.0, 1.0));
   const double plane_pitch = std::atan2(n_h.x(), n_h.z());
   const Eigen::Quaterniond q = yaw * Eigen::AngleAxisd(plane_pitch, Eigen::Vector3d::UnitY()) *
@@ -68,9 +69,9 @@ Eigen::Quaterniond PlaneAlignedOrientation(const Eigen::Vector3d& normal, double
   return q.normalized();
 }
 
-void WalkingHeuristic(const SrbmParams& params, const MeasuredState& now, const LocomotionCommand& command,
-                      const TerrainPlane& ground, BodyAlignment alignment, int horizon, double dt_s,
-                      Trajectory* out) {
+void WalkingHeuristic(const SrbmParams& params, const MeasuredState& now,
+                      const LocomotionCommand& command, const TerrainPlane& ground,
+                      BodyAlignment alignment, int horizon, double dt_s, Trajectory* out) {
   const Eigen::Vector3d n = ground.normal();
   const Eigen::Vector3d up = alignment == BodyAlignment::kPlane ? n : Eigen::Vector3d::UnitZ();
   Eigen::Vector3d r0 = now.position_world;
@@ -82,8 +83,8 @@ void WalkingHeuristic(const SrbmParams& params, const MeasuredState& now, const 
   for (int k = 0; k <= horizon; ++k) {
     const double t = k * dt_s;
     const Eigen::Vector3d r = r0 + t * v;
-    Eigen::Quaterniond q =
-        PlaneAlignedOrientation(up, yaw0 + t * command.yaw_rate_rad_s, command.roll_rad, command.pitch_rad);
+    Eigen::Quaterniond q = PlaneAlignedOrientation(up, yaw0 + t * command.yaw_rate_rad_s,
+                                                   command.roll_rad, command.pitch_rad);
     if (q.dot(previous) < 0) q.coeffs() = -q.coeffs();
     previous = q;
     Eigen::Vector3d L2 = params.mass_kg * r.cross(v);
@@ -95,10 +96,11 @@ void WalkingHeuristic(const SrbmParams& params, const MeasuredState& now, const 
   }
 }
 
-void HoldPoseHeuristic(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation, int horizon,
-                       Trajectory* out) {
+void HoldPoseHeuristic(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                       int horizon, Trajectory* out) {
   for (int k = 0; k <= horizon; ++k) {
-    (*out)[k] = Pack(position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), orientation.normalized());
+    (*out)[k] =
+        Pack(position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), orientation.normalized());
   }
 }
 
@@ -121,8 +123,8 @@ Eigen::Vector3d LeapAngularMomentum(const SrbmParams& params, const LeapPlan& pl
   return MtM.ldlt().solve(M.transpose() * ((qf - q0) / T));
 }
 
-void LeapHeuristic(const SrbmParams& params, const LeapPlan& plan, double time_since_trigger_s, int horizon,
-                   double dt_s, Trajectory* out) {
+void LeapHeuristic(const SrbmParams& params, const LeapPlan& plan, double time_since_trigger_s,
+                   int horizon, double dt_s, Trajectory* out) {
   const double m = params.mass_kg;
   const Eigen::Vector3d& g = params.gravity_world;
   const Eigen::Vector3d v_h = LeapVelocity(params, plan);

@@ -15,16 +15,23 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 Eigen::Matrix3d HomogeneousRotation(const Eigen::Vector4d& q) {
   const double w = q(0);
   const Eigen::Vector3d v = q.tail<3>();
-  return (w * w - v.squaredNorm()) * Eigen::Matrix3d::Identity() + 2.0 * v * v.transpose() + 2.0 * w * Skew(v);
+  return (w * w - v.squaredNorm()) * Eigen::Matrix3d::Identity() + 2.0 * v * v.transpose() +
+         2.0 * w * Skew(v);
 }
 
 }  // namespace
 
-Eigen::Vector4d QuatToVector(const Eigen::Quaterniond& q) { return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()); }
+Eigen::Vector4d QuatToVector(const Eigen::Quaterniond& q) {
+  return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+}
 
-Eigen::Quaterniond VectorToQuat(const Eigen::Vector4d& v) { return Eigen::Quaterniond(v(0), v(1), v(2), v(3)); }
+Eigen::Quaterniond VectorToQuat(const Eigen::Vector4d& v) {
+  return Eigen::Quaterniond(v(0), v(1), v(2), v(3));
+}
 
-Eigen::Matrix3d RotationFromQuat(const Eigen::Vector4d& q) { return HomogeneousRotation(q) / q.squaredNorm(); }
+Eigen::Matrix3d RotationFromQuat(const Eigen::Vector4d& q) {
+  return HomogeneousRotation(q) / q.squaredNorm();
+}
 
 Eigen::Matrix<double, 4, 3> QuaternionRateMatrix(const Eigen::Vector4d& q) {
   Eigen::Matrix<double, 4, 3> Q;
@@ -39,13 +46,15 @@ State MakeState(const SrbmParams& params, const Eigen::Vector3d& r, const Eigen:
   State x;
   x.segment<3>(kPos) = r;
   x.segment<3>(kVel) = v;
-  x.segment<3>(kMom) = R * params.inertia_body * R.transpose() * omega_world + params.mass_kg * r.cross(v);
+  x.segment<3>(kMom) =
+      R * params.inertia_body * R.transpose() * omega_world + params.mass_kg * r.cross(v);
   x.segment<4>(kQuat) = QuatToVector(q);
   return x;
 }
 
 Eigen::Vector3d AngularVelocityWorld(const SrbmParams& params, const State& x) {
-  const Eigen::Vector3d h = x.segment<3>(kMom) - params.mass_kg * x.segment<3>(kPos).cross(x.segment<3>(kVel));
+  const Eigen::Vector3d h =
+      x.segment<3>(kMom) - params.mass_kg * x.segment<3>(kPos).cross(x.segment<3>(kVel));
   const Eigen::Matrix3d R = RotationFromQuat(x.segment<4>(kQuat));
   return R * params.inertia_body.inverse() * (R.transpose() * h);
 }
@@ -54,7 +63,8 @@ Eigen::Vector4d QuaternionRate(const SrbmParams& params, const State& x) {
   return QuaternionRateMatrix(x.segment<4>(kQuat)) * AngularVelocityWorld(params, x);
 }
 
-void QuaternionRateJacobian(const SrbmParams& params, const State& x, Eigen::Vector4d* F, Matrix4x13* dF_dx) {
+void QuaternionRateJacobian(const SrbmParams& params, const State& x, Eigen::Vector4d* F,
+                            Matrix4x13* dF_dx) {
   const double m = params.mass_kg;
   const Eigen::Vector3d r = x.segment<3>(kPos);
   const Eigen::Vector3d rd = x.segment<3>(kVel);
@@ -94,8 +104,8 @@ void QuaternionRateJacobian(const SrbmParams& params, const State& x, Eigen::Vec
     } else {
       const int k = j - 1;
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(k);
-      dRh = -2.0 * v(k) * Eigen::Matrix3d::Identity() + 2.0 * (e * v.transpose() + v * e.transpose()) +
-            2.0 * w * Skew(e);
+      dRh = -2.0 * v(k) * Eigen::Matrix3d::Identity() +
+            2.0 * (e * v.transpose() + v * e.transpose()) + 2.0 * w * Skew(e);
     }
     const Eigen::Matrix3d dR = dRh / s - (2.0 * q(j) / (s * s)) * Rh;
     domega_dq.col(j) = dR * b + R * (D * (dR.transpose() * h));
@@ -104,8 +114,8 @@ void QuaternionRateJacobian(const SrbmParams& params, const State& x, Eigen::Vec
   dF_dx->block<4, 4>(0, kQuat) = dF_dq;
 }
 
-State SrbmDynamics(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
-                   const ContactFlags& contact) {
+State SrbmDynamics(const SrbmParams& params, const State& x, const Input& u,
+                   const FootPositions& feet, const ContactFlags& contact) {
   const double m = params.mass_kg;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
@@ -141,7 +151,8 @@ void LinearizeSrbm(const SrbmParams& params, const State& x_ref, const FootPosit
     B.block<3, 3>(kVel, 3 * leg) = Eigen::Matrix3d::Identity() / m;
     B.block<3, 3>(kMom, 3 * leg) = Skew(feet[leg]);
   }
-  // c = f(x*, 0) − A x*: zero in the r and L2 rows (exactly linear), g in the ṙ rows, F − ∂F/∂x x* for q.
+  // c = f(x*, 0) − A x*: zero in the r and L2 rows (exactly linear), g in the ṙ rows, F − ∂F/∂x x*
+  // for q.
   model->c.setZero();
   model->c.segment<3>(kVel) = params.gravity_world;
   model->c.segment<4>(kQuat) = F - dF * x_ref;
@@ -182,7 +193,8 @@ void DiscretizeSrbmZoh(const ContinuousModel& model, double dt_s, DiscreteModel*
   const double t = dt_s;
   Matrix13& Phi = discrete->Ad;
   Matrix13 Psi;
-  // (p, v, L) rows: e^{Zt} = I + Z t + Z² t²/2, ∫ = I t + Z t²/2 + Z² t³/6, with Z² having G in the (L, v) block.
+  // (p, v, L) rows: e^{Zt} = I + Z t + Z² t²/2, ∫ = I t + Z t²/2 + Z² t³/6, with Z² having G in the
+  // (L, v) block.
   Phi.setZero();
   Psi.setZero();
   Phi.topLeftCorner<9, 9>().setIdentity();
@@ -193,7 +205,8 @@ void DiscretizeSrbmZoh(const ContinuousModel& model, double dt_s, DiscreteModel*
   Psi.block<3, 3>(kMom, kPos) = G * (t * t / 2);
   Phi.block<3, 3>(kMom, kVel) = G * (t * t / 2);
   Psi.block<3, 3>(kMom, kVel) = G * (t * t * t / 6);
-  // Quaternion rows: R_k = [X_k, F_q^k] (q rows of A^k); Φ_q = Σ R_k t^k/k!, Ψ_q = Σ R_k t^{k+1}/(k+1)!.
+  // Quaternion rows: R_k = [X_k, F_q^k] (q rows of A^k); Φ_q = Σ R_k t^k/k!, Ψ_q = Σ R_k
+  // t^{k+1}/(k+1)!.
   Eigen::Matrix<double, 4, 9> X = Eigen::Matrix<double, 4, 9>::Zero();
   Eigen::Matrix4d Fk = Eigen::Matrix4d::Identity();  // F_q^k
   Eigen::Matrix<double, 4, 9> phi_x = Eigen::Matrix<double, 4, 9>::Zero();

@@ -1,6 +1,9 @@
 #include "common/mpc/tv_mpc.hpp"
 
 #include <chrono>
+#include <stdexcept>
+
+#include "common/qp/problem_io.hpp"
 
 namespace tvmpc::mpc {
 namespace {
@@ -16,8 +19,8 @@ bool ValidSchedule(const HorizonSchedule& s, int horizon) {
   for (int k = 0; k < s.horizon; ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!s.in_contact[k][leg]) continue;
-      if (!(s.mu[k][leg] > 0) || !(s.fz_max_n[k][leg] > 0) || !s.foot_position_world[k][leg].allFinite() ||
-          !s.plane_rotation[k][leg].allFinite()) {
+      if (!(s.mu[k][leg] > 0) || !(s.fz_max_n[k][leg] > 0) ||
+          !s.foot_position_world[k][leg].allFinite() || !s.plane_rotation[k][leg].allFinite()) {
         return false;
       }
     }
@@ -38,7 +41,8 @@ void NormalizeQuaternionInto(const Eigen::Vector4d& hemisphere, State* x) {
 TvMpc::TvMpc(const TvMpcConfig& config)
     : config_((ValidateTvMpcConfig(config), config)),
       weights_(config.weights.StateDiagonal()),
-      solver_(kInputSize * config.horizon, kRowsPerFoot * kNumLegs * config.horizon, SolverSettings(config)) {
+      solver_(kInputSize * config.horizon, kRowsPerFoot * kNumLegs * config.horizon,
+              SolverSettings(config)) {
   const int max_n = kInputSize * config_.horizon;
   const int max_m = kRowsPerFoot * kNumLegs * config_.horizon;
   result_.x.setZero(max_n);
@@ -78,8 +82,9 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
   };
 
   const MeasuredState& meas = input.measured;
-  if (!ValidSchedule(input.schedule, N) || !meas.position_world.allFinite() || !meas.velocity_world.allFinite() ||
-      !meas.orientation.coeffs().allFinite() || meas.orientation.norm() < 1e-6 || !meas.omega_world.allFinite()) {
+  if (!ValidSchedule(input.schedule, N) || !meas.position_world.allFinite() ||
+      !meas.velocity_world.allFinite() || !meas.orientation.coeffs().allFinite() ||
+      meas.orientation.norm() < 1e-6 || !meas.omega_world.allFinite()) {
     return finish(PlannerStatus::kInvalidInput);
   }
   for (int n = 0; n <= N; ++n) {
@@ -87,14 +92,16 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
       return finish(PlannerStatus::kInvalidInput);
     }
   }
-  const State x0 = MakeState(config_.body, meas.position_world, meas.velocity_world, meas.orientation.normalized(),
-                             meas.omega_world);
+  const State x0 = MakeState(config_.body, meas.position_world, meas.velocity_world,
+                             meas.orientation.normalized(), meas.omega_world);
 
-  // Linearization points (eq. 19): previous prediction shifted by one step, heuristic tail; heuristic on restart.
+  // Linearization points (eq. 19): previous prediction shifted by one step, heuristic tail;
+  // heuristic on restart.
   last_restarted_ = input.restart || !has_previous_;
   for (int n = 0; n <= N; ++n) {
     x_lin_[n] = (last_restarted_ || n == N) ? input.heuristic[n] : previous_prediction_[n + 1];
-    NormalizeQuaternionInto(n == 0 ? Eigen::Vector4d(x0.segment<4>(kQuat)) : Eigen::Vector4d(x_lin_[n - 1].segment<4>(kQuat)),
+    NormalizeQuaternionInto(n == 0 ? Eigen::Vector4d(x0.segment<4>(kQuat))
+                                   : Eigen::Vector4d(x_lin_[n - 1].segment<4>(kQuat)),
                             &x_lin_[n]);
   }
   // Tracking reference: the linearization point (paper), optionally blended with the heuristic.
@@ -114,8 +121,8 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
   CondensedQpSize(input.schedule, &n_vars, &n_rows);
   qp::Problem* problem = ProblemFor(n_vars, n_rows);
   last_problem_ = problem;
-  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, input.schedule, x0, x_lin_.data(),
-                        x_ref_.data(), &workspace_, problem)) {
+  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, input.schedule, x0,
+                        x_lin_.data(), x_ref_.data(), &workspace_, problem)) {
     has_previous_ = false;
     return finish(PlannerStatus::kInvalidInput);
   }
@@ -130,6 +137,13 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
   for (int n = 0; n <= N; ++n) previous_prediction_[n] = output->predicted[n];
   has_previous_ = true;
   return finish(PlannerStatus::kOk);
+}
+
+void WriteLastQpJson(const TvMpc& mpc, const std::string& path) {
+  if (mpc.last_problem() == nullptr) {
+    throw std::runtime_error("WriteLastQpJson(" + path + "): the TV-MPC has not built a QP yet");
+  }
+  qp::WriteProblemJson(*mpc.last_problem(), path);
 }
 
 }  // namespace tvmpc::mpc

@@ -1,17 +1,22 @@
 #pragma once
-// The time-varying MPC of the paper (eq. 17–28) as a Planner: a real-time-iteration scheme in which every Update()
-// linearizes the SRBM around the previous predicted trajectory shifted by one MPC step (eq. 19), with the last
-// step taken from the heuristic, condenses the QP and solves it.
+// The time-varying MPC of the paper (eq. 17–28) as a Planner: a real-time-iteration scheme in which
+// every Update() linearizes the SRBM around the previous predicted trajectory shifted by one MPC
+// step (eq. 19), with the last step taken from the heuristic, condenses the QP and solves it.
 //
-//   Inputs:  PlannerInput — measured state, horizon schedule (contacts, footholds, plane rotations, μ, f_z,max per
+//   Inputs:  PlannerInput — measured state, horizon schedule (contacts, footholds, plane rotations,
+//   μ, f_z,max per
 //            foot per step), heuristic x*_H[0..N], restart flag.
-//   Outputs: PlannerOutput — forces per step (world frame, zero for swing legs), predicted states x[0..N]
+//   Outputs: PlannerOutput — forces per step (world frame, zero for swing legs), predicted states
+//   x[0..N]
 //            (x[0] = measured), status, QP iterations, update time.
-//   Failure: invalid input (horizon ≠ config, non-finite data, μ ≤ 0…) → kInvalidInput; QP not optimal →
-//            kQpFailed (forces of the failed solve are not published: output forces are zero) and the next
-//            Update restarts from the heuristic. Never throws; no allocation after warm-up (see Update()).
+//   Failure: invalid input (horizon ≠ config, non-finite data, μ ≤ 0…) → kInvalidInput; QP not
+//   optimal →
+//            kQpFailed (forces of the failed solve are not published: output forces are zero) and
+//            the next Update restarts from the heuristic. Never throws; no allocation after warm-up
+//            (see Update()).
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "common/mpc/condensed_qp.hpp"
 #include "common/mpc/planner_interface.hpp"
@@ -25,12 +30,14 @@ class TvMpc final : public Planner {
   // Throws std::invalid_argument (ValidateTvMpcConfig) on a bad config. Allocates all workspaces.
   explicit TvMpc(const TvMpcConfig& config);
 
-  // One iteration P_k. Allocation-free once every QP size (number of stance feet over the horizon) met in a gait
-  // cycle has been seen: the QP storage is a small cache of problems keyed by size (kProblemCacheSize entries).
+  // One iteration P_k. Allocation-free once every QP size (number of stance feet over the horizon)
+  // met in a gait cycle has been seen: the QP storage is a small cache of problems keyed by size
+  // (kProblemCacheSize entries).
   PlannerStatus Update(const PlannerInput& input, PlannerOutput* output) override;
   const char* name() const override { return "tv_mpc"; }
 
-  // Forget the previous solution: the next Update starts from the heuristic (same as input.restart).
+  // Forget the previous solution: the next Update starts from the heuristic (same as
+  // input.restart).
   void Reset() { has_previous_ = false; }
 
   const TvMpcConfig& config() const { return config_; }
@@ -69,6 +76,11 @@ class TvMpc final : public Planner {
   std::array<State, kMaxHorizon + 1> x_lin_{};
   std::array<State, kMaxHorizon + 1> x_ref_{};
 };
+
+// Writes the QP of the last Update as JSON (qp::WriteProblemJson format) for the planner service's
+// --dump-qp. Setup/diagnostic path, not real time: allocates, and throws std::runtime_error naming
+// the file on failure or when no QP has been built yet.
+void WriteLastQpJson(const TvMpc& mpc, const std::string& path);
 
 // Normalizes the quaternion of x and flips its sign into the hemisphere of `hemisphere` (q·h ≥ 0).
 void NormalizeQuaternionInto(const Eigen::Vector4d& hemisphere, State* x);

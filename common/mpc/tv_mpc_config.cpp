@@ -21,24 +21,31 @@ State MpcWeights::StateDiagonal() const {
 }
 
 void ValidateTvMpcConfig(const TvMpcConfig& c) {
-  Require(c.horizon >= 2 && c.horizon <= kMaxHorizon, "horizon",
-          "an integer in [2, " + std::to_string(kMaxHorizon) + "], got " + std::to_string(c.horizon));
+  Require(
+      c.horizon >= 2 && c.horizon <= kMaxHorizon, "horizon",
+      "an integer in [2, " + std::to_string(kMaxHorizon) + "], got " + std::to_string(c.horizon));
   Require(std::isfinite(c.dt_s) && c.dt_s > 0, "dt_s", "a positive step [s]");
-  Require(std::isfinite(c.body.mass_kg) && c.body.mass_kg > 0, "body.mass_kg", "a positive mass [kg]");
+  Require(std::isfinite(c.body.mass_kg) && c.body.mass_kg > 0, "body.mass_kg",
+          "a positive mass [kg]");
   const Eigen::Matrix3d& I = c.body.inertia_body;
   Require(I.allFinite() && (I - I.transpose()).cwiseAbs().maxCoeff() < 1e-12 &&
               Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().minCoeff() > 0,
           "body.inertia_body", "a symmetric positive definite 3x3 inertia [kg m^2]");
   Require(c.body.gravity_world.allFinite(), "body.gravity_world", "a finite vector [m/s^2]");
-  Require(NonNegativeFinite(c.weights.position), "weights.position", "3 finite non-negative weights");
-  Require(NonNegativeFinite(c.weights.velocity), "weights.velocity", "3 finite non-negative weights");
+  Require(NonNegativeFinite(c.weights.position), "weights.position",
+          "3 finite non-negative weights");
+  Require(NonNegativeFinite(c.weights.velocity), "weights.velocity",
+          "3 finite non-negative weights");
   Require(NonNegativeFinite(c.weights.angular_momentum), "weights.angular_momentum",
           "3 finite non-negative weights");
-  Require(NonNegativeFinite(c.weights.quaternion), "weights.quaternion", "4 finite non-negative weights");
+  Require(NonNegativeFinite(c.weights.quaternion), "weights.quaternion",
+          "4 finite non-negative weights");
   Require(std::isfinite(c.weights.force) && c.weights.force > 0, "weights.force",
           "a positive force weight (it keeps the QP Hessian positive definite)");
-  Require(c.reference_blend >= 0 && c.reference_blend <= 1, "reference_blend", "a number in [0, 1]");
-  Require(std::isfinite(c.friction_mu) && c.friction_mu > 0, "friction_mu", "a positive friction coefficient");
+  Require(c.reference_blend >= 0 && c.reference_blend <= 1, "reference_blend",
+          "a number in [0, 1]");
+  Require(std::isfinite(c.friction_mu) && c.friction_mu > 0, "friction_mu",
+          "a positive friction coefficient");
   Require(std::isfinite(c.fz_max_n) && c.fz_max_n > 0, "fz_max_n", "a positive force limit [N]");
   Require(c.qp_max_iterations >= 1, "qp_max_iterations", "at least 1");
 }
@@ -57,13 +64,17 @@ TvMpcConfig LoadTvMpcConfig(const config::Node& node) {
     if (v.size() == 3) {
       c.body.inertia_body = v.asDiagonal();
     } else if (v.size() == 9) {
-      c.body.inertia_body = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(v.data());
+      c.body.inertia_body =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(v.data());
     } else {
       node.Fail("inertia_body_kg_m2", "expected 3 (diagonal) or 9 (row-major) numbers");
     }
-    node.Check((c.body.inertia_body - c.body.inertia_body.transpose()).cwiseAbs().maxCoeff() < 1e-12 &&
-                   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c.body.inertia_body).eigenvalues().minCoeff() > 0,
-               "inertia_body_kg_m2", "a symmetric positive definite inertia");
+    node.Check(
+        (c.body.inertia_body - c.body.inertia_body.transpose()).cwiseAbs().maxCoeff() < 1e-12 &&
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c.body.inertia_body)
+                    .eigenvalues()
+                    .minCoeff() > 0,
+        "inertia_body_kg_m2", "a symmetric positive definite inertia");
   }
   if (node.Has("gravity_m_s2")) c.body.gravity_world = node.GetVector("gravity_m_s2", 3);
   if (node.Has("weights")) {
@@ -82,7 +93,8 @@ TvMpcConfig LoadTvMpcConfig(const config::Node& node) {
     w.Check(c.weights.force > 0, "force", "a positive force weight");
   }
   c.reference_blend = node.GetOr<double>("reference_blend", c.reference_blend);
-  node.Check(c.reference_blend >= 0 && c.reference_blend <= 1, "reference_blend", "a number in [0, 1]");
+  node.Check(c.reference_blend >= 0 && c.reference_blend <= 1, "reference_blend",
+             "a number in [0, 1]");
   c.friction_mu = node.GetOr<double>("friction_mu", c.friction_mu);
   node.Check(c.friction_mu > 0, "friction_mu", "a positive friction coefficient");
   c.fz_max_n = node.GetOr<double>("fz_max_n", c.fz_max_n);
@@ -98,6 +110,8 @@ TvMpcConfig LoadTvMpcConfig(const config::Node& node) {
   return c;
 }
 
-TvMpcConfig LoadTvMpcConfigFile(const std::string& path) { return LoadTvMpcConfig(config::Node::LoadFile(path)); }
+TvMpcConfig LoadTvMpcConfigFile(const std::string& path) {
+  return LoadTvMpcConfig(config::Node::LoadFile(path));
+}
 
 }  // namespace tvmpc::mpc

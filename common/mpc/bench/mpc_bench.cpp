@@ -1,6 +1,7 @@
-// mpc_bench [--csv]: time of one full planner update (linearize, discretize, condense, solve) in a closed-loop
-// trot at 0.5 m/s and 1 rad/s on the nonlinear SRBM, for N = 10, 20, 40 at dt = 0.026 s; the time-varying MPC and,
-// when it is built into tvmpc_mpc, the convex-MPC baseline. Human output adds the condensing share (QP build alone).
+// mpc_bench [--csv]: time of one full planner update (linearize, discretize, condense, solve) in a
+// closed-loop trot at 0.5 m/s and 1 rad/s on the nonlinear SRBM, for N = 10, 20, 40 at dt = 0.026
+// s; the time-varying MPC and, when it is built into tvmpc_mpc, the convex-MPC baseline. Human
+// output adds the condensing share (QP build alone).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -38,7 +39,8 @@ double Percentile(std::vector<double> v, double p) {
   return v[static_cast<size_t>(p * (v.size() - 1))];
 }
 
-// Runs the closed loop with `planner`; times Update() (and, for the TV-MPC, BuildCondensedQp alone).
+// Runs the closed loop with `planner`; times Update() (and, for the TV-MPC, BuildCondensedQp
+// alone).
 Figures Run(Planner* planner, const TvMpcConfig& config, bool time_build) {
   testing::TrotDriver driver(config.body, config.horizon, kDt, Eigen::Vector3d(0.5, 0, 0), 1.0);
   PlannerInput input;
@@ -56,13 +58,16 @@ Figures Run(Planner* planner, const TvMpcConfig& config, bool time_build) {
       int m = 0;
       CondensedQpSize(input.schedule, &n, &m);
       if (problem.num_variables() != n || problem.num_constraints() != m) problem.Resize(n, m);
-      const State x0 = MakeState(config.body, input.measured.position_world, input.measured.velocity_world,
-                                 input.measured.orientation, input.measured.omega_world);
+      const State x0 =
+          MakeState(config.body, input.measured.position_world, input.measured.velocity_world,
+                    input.measured.orientation, input.measured.omega_world);
       const auto t0 = std::chrono::steady_clock::now();
-      BuildCondensedQp(config.body, config.weights.StateDiagonal(), config.weights.force, input.schedule, x0,
-                       input.heuristic.data(), input.heuristic.data(), workspace.get(), &problem);
+      BuildCondensedQp(config.body, config.weights.StateDiagonal(), config.weights.force,
+                       input.schedule, x0, input.heuristic.data(), input.heuristic.data(),
+                       workspace.get(), &problem);
       const auto t1 = std::chrono::steady_clock::now();
-      if (step >= kWarmUp) build_times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      if (step >= kWarmUp)
+        build_times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
     const auto t0 = std::chrono::steady_clock::now();
     const PlannerStatus status = planner->Update(input, &output);
@@ -98,18 +103,19 @@ int main(int argc, char** argv) {
   if (csv) {
     std::printf("planner,horizon,dt,median_us,p90_us,qp_iterations\n");
   } else {
-    std::printf("%-11s %7s %6s %10s %10s %8s %14s %8s\n", "planner", "horizon", "dt", "median_us", "p90_us",
-                "qp_iter", "condense_us", "failures");
+    std::printf("%-11s %7s %6s %10s %10s %8s %14s %8s\n", "planner", "horizon", "dt", "median_us",
+                "p90_us", "qp_iter", "condense_us", "failures");
   }
   auto print = [csv](const char* name, int N, const Figures& f, bool with_build) {
     if (csv) {
-      std::printf("%s,%d,%.3f,%.1f,%.1f,%.1f\n", name, N, kDt, f.median_us, f.p90_us, f.qp_iterations);
+      std::printf("%s,%d,%.3f,%.1f,%.1f,%.1f\n", name, N, kDt, f.median_us, f.p90_us,
+                  f.qp_iterations);
     } else if (with_build) {
-      std::printf("%-11s %7d %6.3f %10.1f %10.1f %8.1f %14.1f %8d\n", name, N, kDt, f.median_us, f.p90_us,
-                  f.qp_iterations, f.build_median_us, f.failures);
+      std::printf("%-11s %7d %6.3f %10.1f %10.1f %8.1f %14.1f %8d\n", name, N, kDt, f.median_us,
+                  f.p90_us, f.qp_iterations, f.build_median_us, f.failures);
     } else {
-      std::printf("%-11s %7d %6.3f %10.1f %10.1f %8.1f %14s %8d\n", name, N, kDt, f.median_us, f.p90_us,
-                  f.qp_iterations, "-", f.failures);
+      std::printf("%-11s %7d %6.3f %10.1f %10.1f %8.1f %14s %8d\n", name, N, kDt, f.median_us,
+                  f.p90_us, f.qp_iterations, "-", f.failures);
     }
   };
   for (int N : {10, 20, 40}) {

@@ -1,6 +1,6 @@
-// Offline closed-loop tests: the TV-MPC drives the nonlinear SRBM (RK4, forces held over each MPC step, MPC re-run
-// every step). Each scenario asserts convergence to the commanded motion and that the applied forces never leave
-// the friction pyramids of their feet's planes.
+// Offline closed-loop tests: the TV-MPC drives the nonlinear SRBM (RK4, forces held over each MPC
+// step, MPC re-run every step). Each scenario asserts convergence to the commanded motion and that
+// the applied forces never leave the friction pyramids of their feet's planes.
 #include <cmath>
 #include <cstdio>
 
@@ -50,17 +50,20 @@ TEST(ClosedLoop, StandRecoversFromAPush) {
   TvMpc mpc{TvMpcConfig{}};
   TestGait gait(TestGaitSpec{});
   const Eigen::Vector3d target(0, 0, 0.29);
-  State x0 = MakeState(mpc.config().body, Eigen::Vector3d(0.03, -0.02, 0.27), Eigen::Vector3d(0.3, 0.2, 0),
-                       Eigen::Quaterniond(Eigen::AngleAxisd(0.15, Eigen::Vector3d(1, 1, 0).normalized())),
-                       Eigen::Vector3d(0.5, -0.5, 0.3));
-  const ClosedLoopLog log = RunClosedLoop(&mpc, &gait, FootholdCommand{}, x0, 80, [&](double, const State&,
-                                                                                      PlannerInput* in) {
-    HoldPoseHeuristic(target, Eigen::Quaterniond::Identity(), mpc.config().horizon, &in->heuristic);
-  });
+  State x0 =
+      MakeState(mpc.config().body, Eigen::Vector3d(0.03, -0.02, 0.27), Eigen::Vector3d(0.3, 0.2, 0),
+                Eigen::Quaterniond(Eigen::AngleAxisd(0.15, Eigen::Vector3d(1, 1, 0).normalized())),
+                Eigen::Vector3d(0.5, -0.5, 0.3));
+  const ClosedLoopLog log = RunClosedLoop(
+      &mpc, &gait, FootholdCommand{}, x0, 80, [&](double, const State&, PlannerInput* in) {
+        HoldPoseHeuristic(target, Eigen::Quaterniond::Identity(), mpc.config().horizon,
+                          &in->heuristic);
+      });
   EXPECT_EQ(log.failures, 0);
   const State& xf = log.state.back();
-  std::printf("stand: final position error (%.4f, %.4f, %.4f) m, orientation error %.4f rad\n", xf(0) - target(0),
-              xf(1) - target(1), xf(2) - target(2), AngleBetween(xf.segment<4>(kQuat), Eigen::Vector4d(1, 0, 0, 0)));
+  std::printf("stand: final position error (%.4f, %.4f, %.4f) m, orientation error %.4f rad\n",
+              xf(0) - target(0), xf(1) - target(1), xf(2) - target(2),
+              AngleBetween(xf.segment<4>(kQuat), Eigen::Vector4d(1, 0, 0, 0)));
   EXPECT_LT((xf.head<3>() - target).norm(), 0.01);
   EXPECT_LT(AngleBetween(xf.segment<4>(kQuat), Eigen::Vector4d(1, 0, 0, 0)), 0.02);
   EXPECT_LT(xf.segment<3>(kVel).norm(), 0.02);
@@ -72,8 +75,9 @@ struct TrotResult {
   int steps;
 };
 
-TrotResult RunTrot(TvMpc* mpc, TestGaitSpec spec, const LocomotionCommand& cmd, const TerrainPlane& ground,
-                   BodyAlignment alignment, const State& x0, int steps) {
+TrotResult RunTrot(TvMpc* mpc, TestGaitSpec spec, const LocomotionCommand& cmd,
+                   const TerrainPlane& ground, BodyAlignment alignment, const State& x0,
+                   int steps) {
   TestGait gait(spec);
   FootholdCommand fc;
   fc.velocity_world = cmd.velocity_world;
@@ -83,8 +87,8 @@ TrotResult RunTrot(TvMpc* mpc, TestGaitSpec spec, const LocomotionCommand& cmd, 
   TrotResult r;
   r.steps = steps;
   r.log = RunClosedLoop(mpc, &gait, fc, x0, steps, [&](double, const State& x, PlannerInput* in) {
-    WalkingHeuristic(params, testing::ToMeasured(params, x), cmd, ground, alignment, mpc->config().horizon,
-                     mpc->config().dt_s, &in->heuristic);
+    WalkingHeuristic(params, testing::ToMeasured(params, x), cmd, ground, alignment,
+                     mpc->config().horizon, mpc->config().dt_s, &in->heuristic);
   });
   return r;
 }
@@ -96,12 +100,14 @@ TEST(ClosedLoop, TrotAtHalfMetrePerSecond) {
   LocomotionCommand cmd;
   cmd.velocity_world = Eigen::Vector3d(0.5, 0, 0);
   const int steps = 120;  // 3.1 s
-  const TrotResult r = RunTrot(&mpc, spec, cmd, TerrainPlane(), BodyAlignment::kLevel,
-                               Standing(mpc.config().body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity()),
-                               steps);
+  const TrotResult r = RunTrot(
+      &mpc, spec, cmd, TerrainPlane(), BodyAlignment::kLevel,
+      Standing(mpc.config().body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity()),
+      steps);
   EXPECT_EQ(r.log.failures, 0);
   const Eigen::Vector3d v = MeanVelocity(r.log, steps - 40, steps);
-  std::printf("trot 0.5 m/s: mean velocity over last 1.04 s = (%.3f, %.3f, %.3f)\n", v.x(), v.y(), v.z());
+  std::printf("trot 0.5 m/s: mean velocity over last 1.04 s = (%.3f, %.3f, %.3f)\n", v.x(), v.y(),
+              v.z());
   EXPECT_NEAR(v.x(), 0.5, 0.05);
   EXPECT_NEAR(v.y(), 0.0, 0.05);
   ExpectLevelAtHeight(r.log, steps - 40, steps, 0.29, 0.08);
@@ -115,14 +121,16 @@ TEST(ClosedLoop, TrotAtTwoRadiansPerSecondYawRate) {
   LocomotionCommand cmd;
   cmd.yaw_rate_rad_s = 2.0;
   const int steps = 120;
-  const TrotResult r = RunTrot(&mpc, spec, cmd, TerrainPlane(), BodyAlignment::kLevel,
-                               Standing(mpc.config().body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity()),
-                               steps);
+  const TrotResult r = RunTrot(
+      &mpc, spec, cmd, TerrainPlane(), BodyAlignment::kLevel,
+      Standing(mpc.config().body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity()),
+      steps);
   EXPECT_EQ(r.log.failures, 0);
   // Unwrapped yaw over the last 40 steps.
   double yaw_travel = 0;
   for (int i = steps - 40; i < steps; ++i) {
-    double d = RollPitchYaw(r.log.state[i + 1].segment<4>(kQuat)).z() - RollPitchYaw(r.log.state[i].segment<4>(kQuat)).z();
+    double d = RollPitchYaw(r.log.state[i + 1].segment<4>(kQuat)).z() -
+               RollPitchYaw(r.log.state[i].segment<4>(kQuat)).z();
     d = std::remainder(d, 2 * M_PI);
     yaw_travel += d;
   }
@@ -146,8 +154,8 @@ TEST(ClosedLoop, TrotUpAThirtyDegreeSlopeWithTheBodyAligned) {
   const Eigen::Quaterniond q_plane = PlaneAlignedOrientation(plane.normal(), 0, 0, 0);
   const Eigen::Vector3d r0 = plane.point_world + 0.29 * plane.normal();
   const int steps = 120;
-  const TrotResult r =
-      RunTrot(&mpc, spec, cmd, plane, BodyAlignment::kPlane, Standing(mpc.config().body, r0, q_plane), steps);
+  const TrotResult r = RunTrot(&mpc, spec, cmd, plane, BodyAlignment::kPlane,
+                               Standing(mpc.config().body, r0, q_plane), steps);
   EXPECT_EQ(r.log.failures, 0);
   const Eigen::Vector3d v = MeanVelocity(r.log, steps - 40, steps);
   std::printf("slope 30 deg: mean velocity along the plane %.3f m/s (cmd 0.3), across %.3f\n",
@@ -172,18 +180,22 @@ TEST(ClosedLoop, TrotAlongAVValleySteeperThanFriction) {
   TestGaitSpec spec;
   spec.pattern = TestPattern::kTrot;
   spec.mu = mu;
-  spec.terrain = [valley](const Eigen::Vector3d& p, double) { return valley.PlaneAt(p.x(), p.y()); };
+  spec.terrain = [valley](const Eigen::Vector3d& p, double) {
+    return valley.PlaneAt(p.x(), p.y());
+  };
   LocomotionCommand cmd;
   cmd.velocity_world = Eigen::Vector3d(0.3, 0, 0);
   cmd.body_height_m = 0.29;
   const TerrainPlane level_ground;  // body level (eq. 30), height above the valley line
   const int steps = 120;
-  const TrotResult r = RunTrot(&mpc, spec, cmd, level_ground, BodyAlignment::kLevel,
-                               Standing(mpc.config().body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity()),
-                               steps);
+  const TrotResult r = RunTrot(
+      &mpc, spec, cmd, level_ground, BodyAlignment::kLevel,
+      Standing(mpc.config().body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity()),
+      steps);
   EXPECT_EQ(r.log.failures, 0);
   const Eigen::Vector3d v = MeanVelocity(r.log, steps - 40, steps);
-  std::printf("V valley (30 deg sides, mu 0.4): mean velocity (%.3f, %.3f, %.3f)\n", v.x(), v.y(), v.z());
+  std::printf("V valley (30 deg sides, mu 0.4): mean velocity (%.3f, %.3f, %.3f)\n", v.x(), v.y(),
+              v.z());
   EXPECT_NEAR(v.x(), 0.3, 0.05);
   ExpectLevelAtHeight(r.log, steps - 40, steps, 0.29, 0.08);
   // The stance feet really push sideways: a vertical-only force would leave the pyramid.
@@ -224,12 +236,13 @@ TEST(ClosedLoop, LeapOntoAHigherPitchedPlane) {
   };
   TestGait gait(spec);
   const int steps = 60;
-  const ClosedLoopLog log = RunClosedLoop(
-      &mpc, &gait, FootholdCommand{}, Standing(config.body, plan.start_position, plan.start_orientation), steps,
-      [&](double t, const State&, PlannerInput* in) {
-        LeapHeuristic(config.body, plan, t, config.horizon, dt, &in->heuristic);
-        in->restart = t == 0.0;
-      });
+  const ClosedLoopLog log =
+      RunClosedLoop(&mpc, &gait, FootholdCommand{},
+                    Standing(config.body, plan.start_position, plan.start_orientation), steps,
+                    [&](double t, const State&, PlannerInput* in) {
+                      LeapHeuristic(config.body, plan, t, config.horizon, dt, &in->heuristic);
+                      in->restart = t == 0.0;
+                    });
   EXPECT_EQ(log.failures, 0);
   const int touchdown = 20;
   const State& x_td = log.state[touchdown];
@@ -237,15 +250,26 @@ TEST(ClosedLoop, LeapOntoAHigherPitchedPlane) {
   const double td_angle_error =
       AngleBetween(x_td.segment<4>(kQuat), QuatToVector(plan.target_orientation));
   const State& xf = log.state.back();
-  std::printf("leap: touchdown position error (%.3f, %.3f, %.3f)\n", x_td(0) - plan.target_position(0),
-              x_td(1) - plan.target_position(1), x_td(2) - plan.target_position(2));
-  std::printf("leap: touchdown error %.3f m / %.3f rad; final error %.4f m / %.4f rad\n", td_pos_error,
-              td_angle_error, (xf.head<3>() - plan.target_position).norm(),
+  std::printf("leap: touchdown position error (%.3f, %.3f, %.3f)\n",
+              x_td(0) - plan.target_position(0), x_td(1) - plan.target_position(1),
+              x_td(2) - plan.target_position(2));
+  std::printf("leap: touchdown error %.3f m / %.3f rad; final error %.4f m / %.4f rad\n",
+              td_pos_error, td_angle_error, (xf.head<3>() - plan.target_position).norm(),
               AngleBetween(xf.segment<4>(kQuat), QuatToVector(plan.target_orientation)));
   EXPECT_LT(td_pos_error, 0.05);
   EXPECT_LT(td_angle_error, 0.087);  // 5°
   EXPECT_LT((xf.head<3>() - plan.target_position).norm(), 0.02);
   EXPECT_LT(AngleBetween(xf.segment<4>(kQuat), QuatToVector(plan.target_orientation)), 0.035);
+  // The plan made at the last stance step before lift-off matches what is executed (the paper's
+  // Fig. 5).
+  double max_prediction_error = 0;
+  for (int n = 0; n <= config.horizon && 5 + n < static_cast<int>(log.state.size()); ++n) {
+    max_prediction_error = std::max(
+        max_prediction_error, (log.predicted[5][n].head<3>() - log.state[5 + n].head<3>()).norm());
+  }
+  std::printf("leap: predicted vs executed CoM over the horizon from step 5: max %.4f m\n",
+              max_prediction_error);
+  EXPECT_LT(max_prediction_error, 0.02);
   // Flight really happened: no contact forces between lift-off and landing.
   for (int i = 6; i < 20; ++i) EXPECT_EQ(log.force[i].norm(), 0.0);
   EXPECT_GT(log.state[13](2), 0.29 + 0.1);
@@ -253,8 +277,9 @@ TEST(ClosedLoop, LeapOntoAHigherPitchedPlane) {
 }
 
 TEST(ClosedLoop, BalancesOnItsSideAtNinetyDegreesRoll) {
-  // Body rolled by 90° (the Euler-angle singularity of roll/pitch/yaw-rate models does not exist here); the
-  // ground is the plane the body's side faces, i.e. a wall in body coordinates. Feet under the body corners.
+  // Body rolled by 90° (the Euler-angle singularity of roll/pitch/yaw-rate models does not exist
+  // here); the ground is the plane the body's side faces, i.e. a wall in body coordinates. Feet
+  // under the body corners.
   TvMpc mpc{TvMpcConfig{}};
   const Eigen::Quaterniond q_side(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   const Eigen::Vector3d target(0, 0, 0.2);
@@ -262,13 +287,13 @@ TEST(ClosedLoop, BalancesOnItsSideAtNinetyDegreesRoll) {
   TestGait gait(spec);
   const State x0 = MakeState(
       mpc.config().body, Eigen::Vector3d(0.02, 0.01, 0.19), Eigen::Vector3d(0.1, 0, 0),
-      q_side * Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d(0.3, 1, 0.5).normalized())),
+      q_side *
+          Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d(0.3, 1, 0.5).normalized())),
       Eigen::Vector3d(0.3, 0, 0.2));
-  const ClosedLoopLog log = RunClosedLoop(&mpc, &gait, FootholdCommand{}, x0, 80,
-                                          [&](double, const State&, PlannerInput* in) {
-                                            HoldPoseHeuristic(target, q_side, mpc.config().horizon,
-                                                              &in->heuristic);
-                                          });
+  const ClosedLoopLog log = RunClosedLoop(
+      &mpc, &gait, FootholdCommand{}, x0, 80, [&](double, const State&, PlannerInput* in) {
+        HoldPoseHeuristic(target, q_side, mpc.config().horizon, &in->heuristic);
+      });
   EXPECT_EQ(log.failures, 0);
   const State& xf = log.state.back();
   EXPECT_LT((xf.head<3>() - target).norm(), 0.01);

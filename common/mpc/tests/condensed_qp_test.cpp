@@ -1,12 +1,17 @@
-// Condensing (eq. 24–28) against the cost it stands for, the friction rows (eq. 15–16) against plane-frame forces,
-// and the solved QP against an independent KKT check.
+// Condensing (eq. 24–28) against the cost it stands for, the friction rows (eq. 15–16) against
+// plane-frame forces, and the solved QP against an independent KKT check.
 #include "common/mpc/condensed_qp.hpp"
 
+#include <cstdio>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "common/mpc/tests/test_support.hpp"
+#include "common/mpc/tv_mpc.hpp"
 #include "common/qp/kkt.hpp"
+#include "common/qp/problem_io.hpp"
 #include "common/qp/solver.hpp"
 
 namespace tvmpc::mpc {
@@ -28,15 +33,16 @@ Fixture MakeFixture(int horizon, unsigned seed) {
   Fixture f;
   f.schedule.horizon = horizon;
   f.schedule.dt_s = 0.026;
-  const Eigen::Quaterniond q0 = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Quaterniond q0 =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   f.x0 = MakeState(f.params, Eigen::Vector3d(0, 0, 0.29), Eigen::Vector3d(0.5, 0, 0), q0,
                    Eigen::Vector3d(0.2, -0.1, 1.0));
   for (int k = 0; k < horizon; ++k) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       // A pattern with all-swing, partial and full stance steps.
       f.schedule.in_contact[k][leg] = ((k + leg) % 3) != 0;
-      f.schedule.foot_position_world[k][leg] = Eigen::Vector3d((leg < 2 ? 0.19 : -0.19) + 0.02 * k,
-                                                               (leg % 2 ? 0.11 : -0.11), 0.05 * u(rng));
+      f.schedule.foot_position_world[k][leg] = Eigen::Vector3d(
+          (leg < 2 ? 0.19 : -0.19) + 0.02 * k, (leg % 2 ? 0.11 : -0.11), 0.05 * u(rng));
       const Eigen::Vector3d n = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1).normalized();
       Eigen::Vector3d tx = (Eigen::Vector3d::UnitX() - n.x() * n).normalized();
       f.schedule.plane_rotation[k][leg].col(0) = tx;
@@ -48,9 +54,10 @@ Fixture MakeFixture(int horizon, unsigned seed) {
   }
   for (int leg = 0; leg < kNumLegs; ++leg) f.schedule.in_contact[1][leg] = false;  // a flight step
   for (int k = 0; k <= horizon; ++k) {
-    f.x_lin[k] = MakeState(f.params, Eigen::Vector3d(0.013 * k, 0, 0.29), Eigen::Vector3d(0.5, 0, 0),
-                           q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ())),
-                           Eigen::Vector3d(0, 0, 0.8));
+    f.x_lin[k] =
+        MakeState(f.params, Eigen::Vector3d(0.013 * k, 0, 0.29), Eigen::Vector3d(0.5, 0, 0),
+                  q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ())),
+                  Eigen::Vector3d(0, 0, 0.8));
     f.x_ref[k] = f.x_lin[k];
     f.x_ref[k].head<3>() += Eigen::Vector3d(0.01, -0.02, 0.01);
   }
@@ -76,8 +83,8 @@ bool Build(const Fixture& f, CondensedQpWorkspace* ws, qp::Problem* problem) {
   int m = 0;
   CondensedQpSize(f.schedule, &n, &m);
   problem->Resize(n, m);
-  return BuildCondensedQp(f.params, f.weights, f.force_weight, f.schedule, f.x0, f.x_lin.data(), f.x_ref.data(), ws,
-                          problem);
+  return BuildCondensedQp(f.params, f.weights, f.force_weight, f.schedule, f.x0, f.x_lin.data(),
+                          f.x_ref.data(), ws, problem);
 }
 
 TEST(CondensedQp, HessianAndGradientReproduceTheTrajectoryCost) {
@@ -87,7 +94,8 @@ TEST(CondensedQp, HessianAndGradientReproduceTheTrajectoryCost) {
     CondensedQpWorkspace ws;
     ASSERT_TRUE(Build(f, &ws, &problem));
     const int n = problem.num_variables();
-    EXPECT_LT((problem.H - problem.H.transpose()).cwiseAbs().maxCoeff(), 1e-9 * problem.H.cwiseAbs().maxCoeff());
+    EXPECT_LT((problem.H - problem.H.transpose()).cwiseAbs().maxCoeff(),
+              1e-9 * problem.H.cwiseAbs().maxCoeff());
     const double J0 = TrueCost(f, ws, Eigen::VectorXd::Zero(n));
     std::mt19937 rng(horizon);
     std::normal_distribution<double> nd(0.0, 30.0);
@@ -115,8 +123,8 @@ TEST(CondensedQp, SizeCountsOnlyStanceFeet) {
   qp::Problem wrong;
   wrong.Resize(n + 3, m);
   CondensedQpWorkspace ws;
-  EXPECT_FALSE(BuildCondensedQp(f.params, f.weights, f.force_weight, f.schedule, f.x0, f.x_lin.data(),
-                                f.x_ref.data(), &ws, &wrong));
+  EXPECT_FALSE(BuildCondensedQp(f.params, f.weights, f.force_weight, f.schedule, f.x0,
+                                f.x_lin.data(), f.x_ref.data(), &ws, &wrong));
 }
 
 TEST(CondensedQp, SolutionSatisfiesKktAndPlaneFrictionPyramids) {
@@ -155,6 +163,27 @@ TEST(CondensedQp, SolutionSatisfiesKktAndPlaneFrictionPyramids) {
     }
   }
   RecordProperty("active_pyramid_faces", std::to_string(active));
+}
+
+TEST(TvMpc, DumpsTheLastQpAsJsonThatReadsBackIdentically) {
+  TvMpcConfig config;
+  TvMpc mpc(config);
+  EXPECT_THROW(WriteLastQpJson(mpc, "/tmp/never_written.json"), std::runtime_error);
+  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.3, 0, 0),
+                             0.0);
+  PlannerInput input;
+  PlannerOutput output;
+  driver.Prepare(0, &input);
+  ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
+  const std::string path = std::string(TVMPC_BINARY_DIR) + "/mpc_dump_test_qp.json";
+  WriteLastQpJson(mpc, path);
+  const qp::Problem back = qp::ReadProblemJson(path);
+  const qp::Problem& p = *mpc.last_problem();
+  EXPECT_EQ(back.num_variables(), p.num_variables());
+  EXPECT_EQ(back.num_constraints(), p.num_constraints());
+  EXPECT_LT((back.H - p.H).cwiseAbs().maxCoeff(), 1e-9 * p.H.cwiseAbs().maxCoeff());
+  EXPECT_LT((back.A - p.A).cwiseAbs().maxCoeff(), 1e-12);
+  std::remove(path.c_str());
 }
 
 }  // namespace

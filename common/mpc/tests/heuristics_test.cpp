@@ -69,16 +69,18 @@ TEST(Heuristics, LeapIsBallisticWithConstantCentroidalMomentumAndLandsOnTarget) 
   // Ballistic: r(t_la) = r_f.
   const Eigen::Vector3d v_h = LeapVelocity(params, plan);
   const double T = plan.landing_s - plan.lift_off_s;
-  EXPECT_LT((plan.start_position + v_h * T + 0.5 * params.gravity_world * T * T - plan.target_position).norm(),
-            1e-12);
+  EXPECT_LT(
+      (plan.start_position + v_h * T + 0.5 * params.gravity_world * T * T - plan.target_position)
+          .norm(),
+      1e-12);
   const Eigen::Vector3d L_h = LeapAngularMomentum(params, plan);
   for (int k = 0; k <= N; ++k) {
     const double t = k * dt;
     if (t <= plan.lift_off_s) {
       EXPECT_LT((traj[k].head<3>() - plan.start_position).norm(), 1e-12);
     } else if (t < plan.landing_s) {
-      const Eigen::Vector3d L = traj[k].segment<3>(kMom) - params.mass_kg * traj[k].head<3>().cross(
-                                                                              traj[k].segment<3>(kVel));
+      const Eigen::Vector3d L = traj[k].segment<3>(kMom) -
+                                params.mass_kg * traj[k].head<3>().cross(traj[k].segment<3>(kVel));
       EXPECT_LT((L - L_h).norm(), 1e-12);  // eq. (37)
       EXPECT_NEAR(traj[k].segment<4>(kQuat).norm(), 1.0, 1e-12);
     } else {
@@ -86,19 +88,21 @@ TEST(Heuristics, LeapIsBallisticWithConstantCentroidalMomentumAndLandsOnTarget) 
       EXPECT_LT(traj[k].segment<6>(kVel).norm(), 1e-12);
     }
   }
-  // L_H turns q_r0 into q_rf at the mid orientation: M(q_mid) L_H ≈ (q_rf − q_r0)/T up to the unit-norm part.
+  // L_H turns q_r0 into q_rf at the mid orientation: M(q_mid) L_H ≈ (q_rf − q_r0)/T up to the
+  // unit-norm part.
   const Eigen::Vector4d q0 = QuatToVector(plan.start_orientation);
   const Eigen::Vector4d qf = QuatToVector(plan.target_orientation);
   const Eigen::Vector4d qm = (q0 + qf).normalized();
   const Eigen::Matrix3d R = RotationFromQuat(qm);
-  const Eigen::Vector4d rate = QuaternionRateMatrix(qm) * R * params.inertia_body.inverse() * R.transpose() * L_h;
+  const Eigen::Vector4d rate =
+      QuaternionRateMatrix(qm) * R * params.inertia_body.inverse() * R.transpose() * L_h;
   EXPECT_LT((rate - (qf - q0) / T).norm(), 0.05 * ((qf - q0) / T).norm());
   EXPECT_GT(std::abs(L_h.y()), 10 * std::abs(L_h.x()));
 }
 
 TEST(Heuristics, VTerrainPicksTheHigherPlane) {
   VTerrain v;
-  v.sides[0] = TerrainPlane::Tilted(0.0, 0.6, 0.0);   // rises towards −y? (roll about x)
+  v.sides[0] = TerrainPlane::Tilted(0.0, 0.6, 0.0);  // rises towards −y? (roll about x)
   v.sides[1] = TerrainPlane::Tilted(0.0, -0.6, 0.0);
   for (double y : {-0.3, -0.1, 0.1, 0.3}) {
     const double h = v.HeightAt(0.2, y);

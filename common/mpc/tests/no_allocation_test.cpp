@@ -1,6 +1,7 @@
-// TvMpc::Update (linearize, discretize, condense, solve) and the heuristics allocate nothing after warm-up.
-// malloc & co. are interposed in this test binary (glibc's __libc_* entry points) and counted while a flag is set;
-// Eigen and operator new both end in malloc. Not available under AddressSanitizer, which owns malloc.
+// TvMpc::Update (linearize, discretize, condense, solve) and the heuristics allocate nothing after
+// warm-up. malloc & co. are interposed in this test binary (glibc's __libc_* entry points) and
+// counted while a flag is set; Eigen and operator new both end in malloc. Not available under
+// AddressSanitizer, which owns malloc.
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
@@ -82,7 +83,8 @@ TEST(NoAllocation, UpdateAndHeuristicsAfterWarmUp) {
 
   TvMpcConfig config;
   TvMpc mpc(config);
-  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.5, 0, 0), 0.5);
+  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.5, 0, 0),
+                             0.5);
   PlannerInput input;
   PlannerOutput output;
   long in_update = 0;
@@ -122,8 +124,8 @@ TEST(NoAllocation, LinearizeDiscretizeCondenseAndRollout) {
   HorizonSchedule schedule;
   gait.Fill(0.0, x, testing::FootholdCommand{}, config.horizon, config.dt_s, &schedule);
   Trajectory reference;
-  WalkingHeuristic(config.body, testing::ToMeasured(config.body, x), LocomotionCommand{}, TerrainPlane(),
-                   BodyAlignment::kLevel, config.horizon, config.dt_s, &reference);
+  WalkingHeuristic(config.body, testing::ToMeasured(config.body, x), LocomotionCommand{},
+                   TerrainPlane(), BodyAlignment::kLevel, config.horizon, config.dt_s, &reference);
   int n = 0;
   int m = 0;
   CondensedQpSize(schedule, &n, &m);
@@ -135,8 +137,9 @@ TEST(NoAllocation, LinearizeDiscretizeCondenseAndRollout) {
   const Eigen::VectorXd u = Eigen::VectorXd::Constant(n, 20.0);
   g_allocations = 0;
   g_counting = true;
-  const bool built = BuildCondensedQp(config.body, config.weights.StateDiagonal(), config.weights.force, schedule, x,
-                                      reference.data(), reference.data(), workspace.get(), &problem);
+  const bool built =
+      BuildCondensedQp(config.body, config.weights.StateDiagonal(), config.weights.force, schedule,
+                       x, reference.data(), reference.data(), workspace.get(), &problem);
   RolloutCondensed(schedule, *workspace, x, u, forces.data(), states.data());
   g_counting = false;
   EXPECT_TRUE(built);

@@ -1,5 +1,5 @@
-// Numerical checks of the SRBM (eq. 11), its analytic Jacobian (eq. 20), the linearization order (eq. 12) and the
-// exact ZOH discretization (eq. 23).
+// Numerical checks of the SRBM (eq. 11), its analytic Jacobian (eq. 20), the linearization order
+// (eq. 12) and the exact ZOH discretization (eq. 23).
 #include "common/mpc/srbm.hpp"
 
 #include <cmath>
@@ -16,7 +16,8 @@ namespace {
 using testing::Integrate;
 
 Eigen::Quaterniond Rpy(double roll, double pitch, double yaw) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
 }
 
@@ -25,10 +26,13 @@ std::vector<State> SampleStates(const SrbmParams& params) {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Eigen::Quaterniond> orientations = {
-      Rpy(M_PI / 2, 0, 0),  Rpy(-M_PI / 2, 0, 0), Rpy(0, M_PI / 2, 0), Rpy(0, -M_PI / 2, 0),
-      Rpy(M_PI, 0, 0),      Rpy(0, 0, M_PI),      Rpy(M_PI / 2, 0.3, -1.0), Eigen::Quaterniond::Identity()};
+      Rpy(M_PI / 2, 0, 0),      Rpy(-M_PI / 2, 0, 0),
+      Rpy(0, M_PI / 2, 0),      Rpy(0, -M_PI / 2, 0),
+      Rpy(M_PI, 0, 0),          Rpy(0, 0, M_PI),
+      Rpy(M_PI / 2, 0.3, -1.0), Eigen::Quaterniond::Identity()};
   while (orientations.size() < 100) {
-    orientations.push_back(Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng))).normalized());
+    orientations.push_back(
+        Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng))).normalized());
   }
   std::vector<State> states;
   for (const auto& q : orientations) {
@@ -112,7 +116,9 @@ TEST(Srbm, QuaternionKinematicsMatchClosedFormRotation) {
   const double T = 2.0;
   const int steps = 2000;
   const double h = T / steps;
-  auto rate = [&](const Eigen::Vector4d& qq) { return Eigen::Vector4d(QuaternionRateMatrix(qq) * omega); };
+  auto rate = [&](const Eigen::Vector4d& qq) {
+    return Eigen::Vector4d(QuaternionRateMatrix(qq) * omega);
+  };
   for (int i = 0; i < steps; ++i) {
     const Eigen::Vector4d k1 = rate(q);
     const Eigen::Vector4d k2 = rate(q + 0.5 * h * k1);
@@ -129,8 +135,9 @@ TEST(Srbm, QuaternionKinematicsMatchClosedFormRotation) {
 
 TEST(Srbm, ZohMatchesFineIntegrationOfTheLinearModel) {
   const SrbmParams params;
-  const State x = MakeState(params, Eigen::Vector3d(0.3, -0.2, 0.29), Eigen::Vector3d(1.5, 0.2, -0.1),
-                            Rpy(0.3, -0.4, 1.0), Eigen::Vector3d(1.0, -3.0, 6.0));
+  const State x =
+      MakeState(params, Eigen::Vector3d(0.3, -0.2, 0.29), Eigen::Vector3d(1.5, 0.2, -0.1),
+                Rpy(0.3, -0.4, 1.0), Eigen::Vector3d(1.0, -3.0, 6.0));
   const FootPositions feet = {Eigen::Vector3d(0.5, -0.3, 0), Eigen::Vector3d(0.5, -0.1, 0),
                               Eigen::Vector3d(0.1, -0.3, 0), Eigen::Vector3d(0.1, -0.1, 0)};
   const ContactFlags contact = {true, true, false, true};
@@ -176,15 +183,17 @@ TEST(Srbm, StructuredZohEqualsGenericZoh) {
       EXPECT_LT((a.Ad - b.Ad).norm(), 1e-10 * scale);
       EXPECT_LT((a.Bd - b.Bd).norm(), 1e-10 * std::max(1.0, a.Bd.norm()));
       EXPECT_LT((a.cd - b.cd).norm(), 1e-10 * std::max(1.0, a.cd.norm()));
-      if ((model.A.block<4, 4>(kQuat, kQuat) * dt).cwiseAbs().rowwise().sum().maxCoeff() <= 0.5) ++structured;
+      if ((model.A.block<4, 4>(kQuat, kQuat) * dt).cwiseAbs().rowwise().sum().maxCoeff() <= 0.5)
+        ++structured;
     }
   }
   EXPECT_GT(structured, 200);  // most samples exercise the structured path, not the fallback
 }
 
 TEST(Srbm, DiscretePredictionConvergesToNonlinearIntegration) {
-  // One step of the discrete model linearized at the initial state vs small-step RK4 of eq. (11): r, ṙ, L2 are
-  // exact (the model is linear there); the quaternion error is second order in the drift and shrinks with dt.
+  // One step of the discrete model linearized at the initial state vs small-step RK4 of eq. (11):
+  // r, ṙ, L2 are exact (the model is linear there); the quaternion error is second order in the
+  // drift and shrinks with dt.
   const SrbmParams params;
   const State x = MakeState(params, Eigen::Vector3d(0.1, 0.0, 0.3), Eigen::Vector3d(1.0, 0.3, 0.0),
                             Rpy(0.2, -0.3, 0.5), Eigen::Vector3d(2.0, -1.0, 3.0));

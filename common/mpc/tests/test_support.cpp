@@ -39,8 +39,8 @@ MeasuredState ToMeasured(const SrbmParams& params, const State& x) {
 
 const std::array<Eigen::Vector3d, kNumLegs>& NominalFootOffsets() {
   static const std::array<Eigen::Vector3d, kNumLegs> offsets = {
-      Eigen::Vector3d(0.19, -0.114, 0), Eigen::Vector3d(0.19, 0.114, 0), Eigen::Vector3d(-0.19, -0.114, 0),
-      Eigen::Vector3d(-0.19, 0.114, 0)};
+      Eigen::Vector3d(0.19, -0.114, 0), Eigen::Vector3d(0.19, 0.114, 0),
+      Eigen::Vector3d(-0.19, -0.114, 0), Eigen::Vector3d(-0.19, 0.114, 0)};
   return offsets;
 }
 
@@ -87,7 +87,8 @@ Eigen::Vector3d TestGait::PredictFoothold(int leg, double t_mid, double t_now, c
   } else {
     const double dt = std::max(0.0, t_mid - t_now);
     body = x_now.segment<3>(kPos) + command.velocity_world * dt;
-    const double yaw = HeadingYaw(VectorToQuat(x_now.segment<4>(kQuat))) + command.yaw_rate_rad_s * dt;
+    const double yaw =
+        HeadingYaw(VectorToQuat(x_now.segment<4>(kQuat))) + command.yaw_rate_rad_s * dt;
     R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     if (command.alignment == BodyAlignment::kPlane) {
       const TerrainPlane plane = spec_.terrain(body, t_mid);
@@ -100,11 +101,12 @@ Eigen::Vector3d TestGait::PredictFoothold(int leg, double t_mid, double t_now, c
   return foot;
 }
 
-void TestGait::Fill(double t_now, const State& x_now, const FootholdCommand& command, int horizon, double dt_s,
-                    HorizonSchedule* schedule) {
+void TestGait::Fill(double t_now, const State& x_now, const FootholdCommand& command, int horizon,
+                    double dt_s, HorizonSchedule* schedule) {
   const double stance_s = spec_.pattern == TestPattern::kTrot ? 0.5 * spec_.period_s : 1e9;
   auto midpoint = [&](double start) {
-    return spec_.pattern == TestPattern::kLeap && start >= spec_.landing_s ? start : start + 0.5 * stance_s;
+    return spec_.pattern == TestPattern::kLeap && start >= spec_.landing_s ? start
+                                                                           : start + 0.5 * stance_s;
   };
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const double t = t_now + 0.5 * dt_s;
@@ -116,7 +118,8 @@ void TestGait::Fill(double t_now, const State& x_now, const FootholdCommand& com
     if (!locked_[leg] || std::abs(locked_start_[leg] - start) > 1e-9) {
       locked_[leg] = true;
       locked_start_[leg] = start;
-      locked_position_[leg] = PredictFoothold(leg, std::max(t_now, midpoint(start)), t_now, x_now, command);
+      locked_position_[leg] =
+          PredictFoothold(leg, std::max(t_now, midpoint(start)), t_now, x_now, command);
     }
   }
   schedule->horizon = horizon;
@@ -143,8 +146,9 @@ void TestGait::Fill(double t_now, const State& x_now, const FootholdCommand& com
   }
 }
 
-ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command, const State& x0, int steps,
-                            const HeuristicFiller& heuristic, int substeps) {
+ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command,
+                            const State& x0, int steps, const HeuristicFiller& heuristic,
+                            int substeps) {
   const SrbmParams& params = mpc->config().body;
   const double dt = mpc->config().dt_s;
   const int N = mpc->config().horizon;
@@ -167,12 +171,14 @@ ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& c
     log.total_qp_iterations += output.qp_iterations;
     const Input& u = output.forces[0];
     log.force.push_back(u);
+    log.predicted.push_back(output.predicted);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!input.schedule.in_contact[0][leg]) continue;
-      const Eigen::Vector3d p = input.schedule.plane_rotation[0][leg].transpose() * u.segment<3>(3 * leg);
+      const Eigen::Vector3d p =
+          input.schedule.plane_rotation[0][leg].transpose() * u.segment<3>(3 * leg);
       const double mu = input.schedule.mu[0][leg];
-      const double violation = std::max({std::abs(p.x()) - mu * p.z(), std::abs(p.y()) - mu * p.z(), -p.z(),
-                                         p.z() - input.schedule.fz_max_n[0][leg]});
+      const double violation = std::max({std::abs(p.x()) - mu * p.z(), std::abs(p.y()) - mu * p.z(),
+                                         -p.z(), p.z() - input.schedule.fz_max_n[0][leg]});
       log.max_friction_violation_n = std::max(log.max_friction_violation_n, violation);
     }
     FootPositions feet = input.schedule.foot_position_world[0];
@@ -192,8 +198,8 @@ TestGaitSpec TrotSpec() {
 }
 }  // namespace
 
-TrotDriver::TrotDriver(const SrbmParams& params, int horizon, double dt_s, const Eigen::Vector3d& velocity_world,
-                       double yaw_rate_rad_s)
+TrotDriver::TrotDriver(const SrbmParams& params, int horizon, double dt_s,
+                       const Eigen::Vector3d& velocity_world, double yaw_rate_rad_s)
     : params_(params), horizon_(horizon), dt_s_(dt_s), gait_(TrotSpec()) {
   command_.velocity_world = velocity_world;
   command_.yaw_rate_rad_s = yaw_rate_rad_s;
@@ -207,13 +213,14 @@ void TrotDriver::Prepare(int step, PlannerInput* input) {
   input->restart = false;
   input->measured = ToMeasured(params_, x_);
   gait_.Fill(step * dt_s_, x_, foothold_, horizon_, dt_s_, &input->schedule);
-  WalkingHeuristic(params_, input->measured, command_, TerrainPlane(), BodyAlignment::kLevel, horizon_, dt_s_,
-                   &input->heuristic);
+  WalkingHeuristic(params_, input->measured, command_, TerrainPlane(), BodyAlignment::kLevel,
+                   horizon_, dt_s_, &input->heuristic);
 }
 
 void TrotDriver::Advance(const PlannerInput& input, const PlannerOutput& output) {
   const Input u = output.status == PlannerStatus::kOk ? output.forces[0] : Input::Zero();
-  x_ = Integrate(params_, x_, u, input.schedule.foot_position_world[0], input.schedule.in_contact[0], dt_s_, 4);
+  x_ = Integrate(params_, x_, u, input.schedule.foot_position_world[0],
+                 input.schedule.in_contact[0], dt_s_, 4);
   x_.segment<4>(kQuat).normalize();
 }
 

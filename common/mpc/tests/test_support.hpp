@@ -1,8 +1,8 @@
 #pragma once
-// Test-only helpers for the MPC tests: an RK4 integrator of the nonlinear SRBM (eq. 11), a small contact schedule
-// and foothold helper (stand, trot, leap; footholds under the hips projected on the terrain), and a closed-loop
-// runner (MPC re-run every step, its first forces held over the step). Not product code: the real gait scheduler
-// is common/gait.
+// Test-only helpers for the MPC tests: an RK4 integrator of the nonlinear SRBM (eq. 11), a small
+// contact schedule and foothold helper (stand, trot, leap; footholds under the hips projected on
+// the terrain), and a closed-loop runner (MPC re-run every step, its first forces held over the
+// step). Not product code: the real gait scheduler is common/gait.
 #include <functional>
 #include <vector>
 
@@ -21,7 +21,8 @@ State Integrate(const SrbmParams& params, const State& x, const Input& u, const 
 
 MeasuredState ToMeasured(const SrbmParams& params, const State& x);
 
-// Hip positions in the body frame (FR, FL, HR, HL) with the footstep's lateral offset: (±0.19, ±0.114, 0).
+// Hip positions in the body frame (FR, FL, HR, HL) with the footstep's lateral offset: (±0.19,
+// ±0.114, 0).
 const std::array<Eigen::Vector3d, kNumLegs>& NominalFootOffsets();
 
 enum class TestPattern { kStand, kTrot, kLeap };
@@ -34,8 +35,9 @@ struct TestGaitSpec {
   double period_s = 0.26;  // trot cycle (10 MPC steps of 0.026 s), stance half of it
   double mu = 0.4;
   double fz_max_n = 120.0;
-  TerrainLookup terrain;   // default: flat ground z = 0
-  // Leap: all stance before lift_off_s, flight until landing_s, then stance at the target pose's footholds.
+  TerrainLookup terrain;  // default: flat ground z = 0
+  // Leap: all stance before lift_off_s, flight until landing_s, then stance at the target pose's
+  // footholds.
   double lift_off_s = 0;
   double landing_s = 0;
   Eigen::Vector3d leap_target_position = Eigen::Vector3d::Zero();
@@ -53,10 +55,11 @@ class TestGait {
  public:
   explicit TestGait(const TestGaitSpec& spec);
   bool InStance(int leg, double t) const;
-  // Fills contacts, footholds, plane rotations, μ and f_z,max for steps k = 0..horizon−1 starting at t_now (step
-  // k is judged at its midpoint). Feet in stance at t_now keep the foothold locked when their stance began.
-  void Fill(double t_now, const State& x_now, const FootholdCommand& command, int horizon, double dt_s,
-            HorizonSchedule* schedule);
+  // Fills contacts, footholds, plane rotations, μ and f_z,max for steps k = 0..horizon−1 starting
+  // at t_now (step k is judged at its midpoint). Feet in stance at t_now keep the foothold locked
+  // when their stance began.
+  void Fill(double t_now, const State& x_now, const FootholdCommand& command, int horizon,
+            double dt_s, HorizonSchedule* schedule);
 
  private:
   Eigen::Vector3d PredictFoothold(int leg, double t_mid, double t_now, const State& x_now,
@@ -72,23 +75,27 @@ struct ClosedLoopLog {
   std::vector<double> time;
   std::vector<State> state;
   std::vector<Input> force;
-  double max_friction_violation_n = 0;  // max over steps/feet of the pyramid violation in the plane frame [N]
-  int failures = 0;                     // Updates that did not return kOk
+  std::vector<std::array<State, kMaxHorizon + 1>> predicted;  // the plan of each step
+  double max_friction_violation_n =
+      0;             // max over steps/feet of the pyramid violation in the plane frame [N]
+  int failures = 0;  // Updates that did not return kOk
   int total_qp_iterations = 0;
 };
 
-// Runs `steps` MPC periods from x0. `heuristic(t, x, input)` fills input->heuristic (and may set restart).
+// Runs `steps` MPC periods from x0. `heuristic(t, x, input)` fills input->heuristic (and may set
+// restart).
 using HeuristicFiller = std::function<void(double t, const State& x, PlannerInput* input)>;
-ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command, const State& x0, int steps,
-                            const HeuristicFiller& heuristic, int substeps = 8);
+ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command,
+                            const State& x0, int steps, const HeuristicFiller& heuristic,
+                            int substeps = 8);
 
-// Level-ground trot at a commanded velocity and yaw rate from a standing start, stepped by hand (for tests that
-// time or instrument single Updates): Prepare() fills the planner input for the current state, Advance() applies
-// the first planned forces over one MPC step.
+// Level-ground trot at a commanded velocity and yaw rate from a standing start, stepped by hand
+// (for tests that time or instrument single Updates): Prepare() fills the planner input for the
+// current state, Advance() applies the first planned forces over one MPC step.
 class TrotDriver {
  public:
-  TrotDriver(const SrbmParams& params, int horizon, double dt_s, const Eigen::Vector3d& velocity_world,
-             double yaw_rate_rad_s);
+  TrotDriver(const SrbmParams& params, int horizon, double dt_s,
+             const Eigen::Vector3d& velocity_world, double yaw_rate_rad_s);
   void Prepare(int step, PlannerInput* input);
   void Advance(const PlannerInput& input, const PlannerOutput& output);
   const State& state() const { return x_; }
