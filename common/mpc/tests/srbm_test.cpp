@@ -3,6 +3,7 @@
 #include "common/mpc/srbm.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -65,6 +66,7 @@ TEST(Srbm, QuaternionRateJacobianMatchesCentralDifferences) {
     worst = std::max(worst, relative);
     EXPECT_LT(relative, 1e-6) << "state " << x.transpose();
   }
+  std::printf("Jacobian: worst relative error vs central differences %.2e\n", worst);
   RecordProperty("worst_relative_jacobian_error", std::to_string(worst));
 }
 
@@ -216,6 +218,8 @@ TEST(Srbm, DiscretePredictionConvergesToNonlinearIntegration) {
   EXPECT_LT(errors[0], 2e-3);
   EXPECT_GT(errors[0] / errors[1], 3.0);
   EXPECT_GT(errors[1] / errors[2], 3.0);
+  std::printf("one-step quaternion error: %.2e %.2e %.2e (dt 0.026, 0.013, 0.0065)\n", errors[0],
+              errors[1], errors[2]);
   RecordProperty("quat_error_dt_0_026", std::to_string(errors[0]));
 }
 
