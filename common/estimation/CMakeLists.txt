@@ -6,4 +6,4 @@ tvmpc_library(tvmpc_estimation
 tvmpc_test(estimation_tests
   SOURCES tests/kalman_filter_test.cpp tests/plane_fit_test.cpp tests/orientation_test.cpp
           tests/contact_belief_test.cpp
-  DEPS tvmpc_estimation LABELS unit TIMEOUT 120)
+  DEPS tvmpc_estimation tvmpc_allocation_counter LABELS unit TIMEOUT 120)

@@ -1,26 +1,12 @@
 // The leg/IMU Kalman filter on synthetic data generated from exactly the filter's own
 // linear-Gaussian model (seeded): the estimate converges, and its errors are consistent with its
 // covariance (mean normalized estimation error squared ≈ the state dimension).
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "common/estimation/leg_kalman_filter.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "common/service/allocation_counter.hpp"
 
 namespace tvmpc::estimation {
 namespace {
@@ -166,9 +152,9 @@ TEST(LegKalmanFilter, RejectsBadTimeStepAndDoesNotAllocate) {
   EXPECT_FALSE(kf.Step(0.5, Eigen::Vector3d::Zero(), R, meas));
   EXPECT_EQ(kf.state(), before);
   kf.Step(0.002, Eigen::Vector3d::Zero(), R, meas);  // warm-up
-  const long allocations = g_allocations.load();
+  const int64_t allocations = tvmpc::testing::AllocationCount();
   for (int k = 0; k < 100; ++k) kf.Step(0.002, Eigen::Vector3d(0.1, 0, 0), R, meas);
-  EXPECT_EQ(g_allocations.load() - allocations, 0);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - allocations, 0);
 }
 
 }  // namespace

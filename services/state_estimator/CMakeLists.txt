@@ -1,0 +1,10 @@
+# State estimator service (docs/estimation.md): core (no DDS), message translation, executable.
+tvmpc_library(tvmpc_estimator_core SOURCES estimator_config.cpp estimator_core.cpp
+              DEPS tvmpc_estimation tvmpc_model tvmpc_config)
+tvmpc_library(tvmpc_estimator_translation SOURCES msg_translation.cpp DEPS tvmpc_estimator_core tvmpc_dds)
+add_executable(tvmpc_state_estimator main.cpp)
+target_link_libraries(tvmpc_state_estimator PRIVATE tvmpc_estimator_translation tvmpc_service)
+tvmpc_warnings(tvmpc_state_estimator)
+
+tvmpc_test(estimator_tests SOURCES tests/estimator_core_test.cpp DEPS tvmpc_estimator_translation tvmpc_allocation_counter
+           LABELS unit TIMEOUT 60)
