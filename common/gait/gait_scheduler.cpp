@@ -16,6 +16,10 @@ GaitScheduler::GaitScheduler(double segment_s, GaitType initial, double start_ti
   if (!(segment_s > 0.0)) {
     throw std::invalid_argument("GaitScheduler: segment_s must be > 0, got " + std::to_string(segment_s));
   }
+  Reset(initial, start_time_s);
+}
+
+void GaitScheduler::Reset(GaitType initial, double start_time_s) {
   epochs_[0].pattern = MakeGaitPattern(initial);
   epochs_[0].gait = initial;
   epochs_[0].kind = EpochKind::kGait;

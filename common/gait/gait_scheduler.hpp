@@ -44,6 +44,8 @@ class GaitScheduler {
 
   // segment_s = dt_MPC. Throws std::invalid_argument if segment_s <= 0.
   GaitScheduler(double segment_s, GaitType initial, double start_time_s = 0.0);
+  // Forget every epoch: `initial` from start_time_s (e.g. after a simulator reset sent time backwards).
+  void Reset(GaitType initial, double start_time_s);
 
   // Switch to `gait` at the first phase boundary of the running gait at or after now_s (a cycle end; any segment
   // boundary for stand). A pending switch or the gait after a leap is replaced. Returns the time the gait takes over

@@ -220,6 +220,16 @@ void PlannerCore::Step(const Inputs& in, Outputs* out) {
   out->solved = false;
   out->leap_rejected = false;
   if (!IsPlanTick(in.tick)) return;
+  if (have_planned_tick_ && in.tick < last_planned_tick_) {
+    // Time went backwards (simulator reset): start over as after construction.
+    scheduler_->Reset(config_.initial_gait, 0.0);
+    requested_gait_ = config_.initial_gait;
+    have_plan_ = false;
+    have_mode_ = false;
+    leap_active_ = false;
+    leap_sequence_seen_ = false;
+    restart_next_ = true;
+  }
   have_planned_tick_ = true;
   last_planned_tick_ = in.tick;
   const double now = TimeOf(in.tick);

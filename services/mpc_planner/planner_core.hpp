@@ -9,6 +9,7 @@
 // degraded once one exists. No command yet → stand, holding the measured pose. A failed solve (planner status not
 // kOk) or a late one (> late_solve_ms) → the previous plan shifted by the elapsed MPC steps, flagged degraded
 // (never garbage); before any good plan a failed solve produces no plan.
+// A tick lower than the last planned one (simulator reset) starts over as after construction.
 // Step() neither throws nor allocates after warm-up (each QP size met once).
 #include <array>
 #include <cstdint>

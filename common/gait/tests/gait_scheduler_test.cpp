@@ -217,6 +217,18 @@ TEST(GaitScheduler, GaitAfterLeapCanBeChangedWhilePending) {
   EXPECT_FALSE(s.InStance(1, 0.67)) << "trot from phase 0 after the landing stance";
 }
 
+TEST(GaitScheduler, ResetForgetsTransitionsAndLeaps) {
+  GaitScheduler s(kDt, GaitType::kTrot);
+  LeapRequest leap;
+  leap.lift_off_time_s = 0.5;
+  leap.land_time_s = 0.8;
+  ASSERT_TRUE(s.RequestLeap(leap, 0.1));
+  s.Reset(GaitType::kPace, 0.0);
+  EXPECT_FALSE(s.LeapScheduled());
+  EXPECT_EQ(s.GaitAt(0.6), GaitType::kPace);
+  EXPECT_EQ(s.EpochKindAt(0.6), EpochKind::kGait);
+}
+
 TEST(GaitScheduler, LongRunsStayBounded) {
   GaitScheduler s(kDt, GaitType::kStand);
   const GaitType cycle[] = {GaitType::kTrot, GaitType::kBound, GaitType::kWalk, GaitType::kStand};

@@ -206,6 +206,28 @@ TEST(PlannerCore, FailedSolvePublishesShiftedPlan) {
   EXPECT_EQ(out.plan.forces[0], good.forces[2]);
 }
 
+TEST(PlannerCore, TickGoingBackwardsStartsOver) {
+  PlannerCore core(Load(ConfigText("convex_mpc")));
+  Outputs out;
+  Inputs in = StandingInputs(1300);
+  in.command.valid = true;
+  in.command.mode = CommandMode::kLocomotion;
+  in.command.gait = gait::GaitType::kBound;
+  core.Step(in, &out);
+  core.Step(StandingInputs(1313), &out);
+  ASSERT_TRUE(out.plan_ready);
+  // Reset: an invalid body state right after must not reuse the old plan.
+  Inputs bad = StandingInputs(13);
+  bad.body.valid = false;
+  core.Step(bad, &out);
+  EXPECT_FALSE(out.plan_ready);
+  core.Step(StandingInputs(26), &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_EQ(out.plan.tick, 26u);
+  EXPECT_FALSE(out.plan.degraded);
+  EXPECT_EQ(core.scheduler()->GaitAt(26 / 500.0), gait::GaitType::kStand);
+}
+
 TEST(PlannerCore, LateSolveIsDegraded) {
   PlannerCore core(Load(ConfigText("tv_mpc", "", 1e-6)));
   Outputs out;
