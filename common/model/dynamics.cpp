@@ -143,7 +143,8 @@ void ProjectForces(const RobotModel& model, RobotData& d, std::array<Vector6d, k
 void BiasFromKinematics(const RobotModel& model, RobotData& d) {
   d.a_body[0] << Vector3d::Zero(), -(d.R_W_body[0].transpose() * model.gravity_W);
   for (int b = 1; b < kNumBodies; ++b) {
-    d.a_body[b] = MotionToChild(d.E_parent[b], d.r_parent[b], d.a_body[model.joints[b - 1].parent_body]);
+    d.a_body[b] =
+        MotionToChild(d.E_parent[b], d.r_parent[b], d.a_body[model.joints[b - 1].parent_body]);
   }
   for (int b = 0; b < kNumBodies; ++b) {
     const RigidBodyInertia& I = model.bodies[b];
@@ -158,9 +159,11 @@ void BiasFromKinematics(const RobotModel& model, RobotData& d) {
 void GravityFromKinematics(const RobotModel& model, RobotData& d) {
   d.a_body[0] << Vector3d::Zero(), -(d.R_W_body[0].transpose() * model.gravity_W);
   for (int b = 1; b < kNumBodies; ++b) {
-    d.a_body[b] = MotionToChild(d.E_parent[b], d.r_parent[b], d.a_body[model.joints[b - 1].parent_body]);
+    d.a_body[b] =
+        MotionToChild(d.E_parent[b], d.r_parent[b], d.a_body[model.joints[b - 1].parent_body]);
   }
-  for (int b = 0; b < kNumBodies; ++b) d.f_gravity_body[b] = InertiaTimes(model.bodies[b], d.a_body[b]);
+  for (int b = 0; b < kNumBodies; ++b)
+    d.f_gravity_body[b] = InertiaTimes(model.bodies[b], d.a_body[b]);
   ProjectForces(model, d, d.f_gravity_body, d.g);
 }
 
@@ -177,7 +180,8 @@ void MassMatrixFromKinematics(const RobotModel& model, RobotData& d) {
   const Matrix6d& Ic0 = d.inertia_composite[0];  // (angular, linear) blocks, trunk coordinates
   d.M.block<3, 3>(kVBaseLinear, kVBaseLinear) = R * Ic0.bottomRightCorner<3, 3>() * R.transpose();
   d.M.block<3, 3>(kVBaseLinear, kVBaseAngular) = R * Ic0.bottomLeftCorner<3, 3>();
-  d.M.block<3, 3>(kVBaseAngular, kVBaseLinear) = d.M.block<3, 3>(kVBaseLinear, kVBaseAngular).transpose();
+  d.M.block<3, 3>(kVBaseAngular, kVBaseLinear) =
+      d.M.block<3, 3>(kVBaseLinear, kVBaseAngular).transpose();
   d.M.block<3, 3>(kVBaseAngular, kVBaseAngular) = Ic0.topLeftCorner<3, 3>();
   for (int b = 1; b < kNumBodies; ++b) {
     const JointModel& jb = model.joints[b - 1];
@@ -236,7 +240,8 @@ void CentroidalFromMassMatrix(const RobotModel& model, RobotData& d, const Vecto
   d.L_W_com = d.R_W_body[0] * angular_B - (d.p_W_com - d.p_W_body[0]).cross(momentum_W);
   // Composite inertia about the trunk origin, shifted to the CoM (parallel axis).
   const Matrix3d c = Skew(d.R_W_body[0].transpose() * (d.p_W_com - d.p_W_body[0]));
-  d.I_B_com = d.inertia_composite[0].topLeftCorner<3, 3>() - model.total_mass_kg * c * c.transpose();
+  d.I_B_com =
+      d.inertia_composite[0].topLeftCorner<3, 3>() - model.total_mass_kg * c * c.transpose();
 }
 
 }  // namespace
@@ -290,10 +295,12 @@ ModelStatus InverseDynamics(const RobotModel& model, RobotData& data, const Vect
   }
   for (int b = 0; b < kNumBodies; ++b) {
     const RigidBodyInertia& I = model.bodies[b];
-    d.f_body[b] = InertiaTimes(I, d.a_body[b]) + CrossForce(d.v_body[b], InertiaTimes(I, d.v_body[b]));
+    d.f_body[b] =
+        InertiaTimes(I, d.a_body[b]) + CrossForce(d.v_body[b], InertiaTimes(I, d.v_body[b]));
   }
   ProjectForces(model, d, d.f_body, d.tau);
-  for (int j = 0; j < kNumJoints; ++j) d.tau(kVJoints + j) += model.joints[j].armature_kgm2 * a(kVJoints + j);
+  for (int j = 0; j < kNumJoints; ++j)
+    d.tau(kVJoints + j) += model.joints[j].armature_kgm2 * a(kVJoints + j);
   return ModelStatus::kOk;
 }
 

@@ -13,8 +13,8 @@ Eigen::Vector3d ClosedFormFootPositionHip(const LegGeometry& g, const Eigen::Vec
   return p;
 }
 
-void ClosedFormFootJacobianHip(const LegGeometry& g, const Eigen::Vector3d& q,
-                               Eigen::Vector3d* p, Eigen::Matrix3d* J) {
+void ClosedFormFootJacobianHip(const LegGeometry& g, const Eigen::Vector3d& q, Eigen::Vector3d* p,
+                               Eigen::Matrix3d* J) {
   const double s1 = std::sin(q(0)), c1 = std::cos(q(0));
   const double s2 = std::sin(q(1)), c2 = std::cos(q(1));
   const double s23 = std::sin(q(1) + q(2)), c23 = std::cos(q(1) + q(2));
@@ -23,8 +23,8 @@ void ClosedFormFootJacobianHip(const LegGeometry& g, const Eigen::Vector3d& q,
   const double down = g.l3_m * c23 + g.l2_m * c2;          // downward reach in the leg plane
   if (p != nullptr) *p << along, lateral * c1 + down * s1, lateral * s1 - down * c1;
   if (J != nullptr) {
-    *J << 0.0, down, g.l3_m * c23,                                     //
-        -lateral * s1 + down * c1, -along * s1, -g.l3_m * s23 * s1,    //
+    *J << 0.0, down, g.l3_m * c23,                                   //
+        -lateral * s1 + down * c1, -along * s1, -g.l3_m * s23 * s1,  //
         lateral * c1 + down * s1, along * c1, g.l3_m * s23 * c1;
   }
 }

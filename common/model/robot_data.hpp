@@ -26,16 +26,16 @@ struct RobotData {
   std::array<Eigen::Vector3d, kNumBodies> p_W_body;  // link origin in world [m]
   std::array<Eigen::Vector3d, kNumLegs> p_W_foot;    // foot point (sphere centre) in world [m]
   // --- Velocity kinematics (algorithms taking v) ---
-  std::array<Vector6d, kNumBodies> v_body;     // spatial velocity, link coordinates
-  std::array<Vector6d, kNumBodies> a_vp_body;  // spatial acceleration at zero generalized accel
+  std::array<Vector6d, kNumBodies> v_body;         // spatial velocity, link coordinates
+  std::array<Vector6d, kNumBodies> a_vp_body;      // spatial acceleration at zero generalized accel
   std::array<Eigen::Vector3d, kNumLegs> v_W_foot;  // foot point velocity in world [m/s]
 
   // --- Results ---
-  MassMatrix M;          // joint-space inertia, M(q) [kg, kg m, kg m^2]
-  VelocityVector h;      // bias C(q, v) v + g(q): M a + h = S^T tau + sum J^T f
-  VelocityVector g;      // gravity part of h
-  VelocityVector tau;    // InverseDynamics result (generalized forces, layout of v)
-  std::array<FootJacobian, kNumLegs> J_W_foot;         // d v_W_foot / d v (3 x 18)
+  MassMatrix M;        // joint-space inertia, M(q) [kg, kg m, kg m^2]
+  VelocityVector h;    // bias C(q, v) v + g(q): M a + h = S^T tau + sum J^T f
+  VelocityVector g;    // gravity part of h
+  VelocityVector tau;  // InverseDynamics result (generalized forces, layout of v)
+  std::array<FootJacobian, kNumLegs> J_W_foot;          // d v_W_foot / d v (3 x 18)
   std::array<Eigen::Vector3d, kNumLegs> Jdot_v_W_foot;  // dJ/dt * v [m/s^2], world
   Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();    // whole-robot CoM [m]
   Eigen::Vector3d v_W_com = Eigen::Vector3d::Zero();    // [m/s]

@@ -6,17 +6,16 @@
 #include <sstream>
 #include <string>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 namespace tvmpc::model {
 namespace {
 
-constexpr double kAxisTolerance = 1e-9;   // |axis . expected| must be within this of 1
+constexpr double kAxisTolerance = 1e-9;    // |axis . expected| must be within this of 1
 constexpr double kExactTolerance = 1e-12;  // closed-form shape check
 
 // Collects urdfdom's console_bridge warnings and errors while it parses, so that a rejected
@@ -82,8 +81,9 @@ RigidBodyInertia ReadInertia(const std::string& source, const urdf::Link& link) 
          "inertia must be positive definite (smallest eigenvalue " + Num(ev(0)) + " kg m^2)");
   }
   if (ev(0) + ev(1) < ev(2) * (1.0 - 1e-9)) {
-    Fail(source, element, "principal moments violate the triangle inequality (" + Num(ev(0)) +
-                              " + " + Num(ev(1)) + " < " + Num(ev(2)) + ")");
+    Fail(source, element,
+         "principal moments violate the triangle inequality (" + Num(ev(0)) + " + " + Num(ev(1)) +
+             " < " + Num(ev(2)) + ")");
   }
   const Eigen::Matrix3d R = ToEigen(in.origin.rotation);
   body.com_m = ToEigen(in.origin.position);
@@ -100,9 +100,9 @@ RigidBodyInertia Merge(const RigidBodyInertia& a, const RigidBodyInertia& b) {
   out.inertia_com_kgm2.setZero();
   for (const RigidBodyInertia* p : {&a, &b}) {
     const Eigen::Vector3d d = p->com_m - out.com_m;
-    out.inertia_com_kgm2 += p->inertia_com_kgm2 +
-                            p->mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                          d * d.transpose());
+    out.inertia_com_kgm2 +=
+        p->inertia_com_kgm2 +
+        p->mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   return out;
 }
@@ -192,13 +192,13 @@ LegGeometry DeriveGeometry(const std::array<const JointModel*, 3>& j,
   const auto identity = [](const Eigen::Matrix3d& R) {
     return (R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < kExactTolerance;
   };
-  g.closed_form_exact =
-      identity(j[0]->R_parent_joint) && identity(j[1]->R_parent_joint) &&
-      identity(j[2]->R_parent_joint) && (j[0]->axis - Eigen::Vector3d::UnitX()).norm() < 1e-12 &&
-      (j[1]->axis + Eigen::Vector3d::UnitY()).norm() < 1e-12 &&
-      (j[2]->axis + Eigen::Vector3d::UnitY()).norm() < 1e-12 && IsZero(hip.x()) &&
-      IsZero(hip.z()) && IsZero(knee.x()) && IsZero(knee.y()) && IsZero(p_shank_foot.x()) &&
-      g.l2_m > 0.0 && g.l3_m > 0.0;
+  g.closed_form_exact = identity(j[0]->R_parent_joint) && identity(j[1]->R_parent_joint) &&
+                        identity(j[2]->R_parent_joint) &&
+                        (j[0]->axis - Eigen::Vector3d::UnitX()).norm() < 1e-12 &&
+                        (j[1]->axis + Eigen::Vector3d::UnitY()).norm() < 1e-12 &&
+                        (j[2]->axis + Eigen::Vector3d::UnitY()).norm() < 1e-12 && IsZero(hip.x()) &&
+                        IsZero(hip.z()) && IsZero(knee.x()) && IsZero(knee.y()) &&
+                        IsZero(p_shank_foot.x()) && g.l2_m > 0.0 && g.l3_m > 0.0;
   return g;
 }
 
@@ -223,8 +223,7 @@ RobotModel Build(const urdf::ModelInterface& urdf, const std::string& source,
     const std::array<std::string, 3> parents = {model.trunk_link, abad, thigh};
     const std::array<std::string, 3> joint_names = {L + "_abad_joint", L + "_hip_joint",
                                                     L + "_knee_joint"};
-    const std::array<Eigen::Vector3d, 3> axes = {Eigen::Vector3d::UnitX(),
-                                                 Eigen::Vector3d::UnitY(),
+    const std::array<Eigen::Vector3d, 3> axes = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                                  Eigen::Vector3d::UnitY()};
     const std::array<const char*, 3> axis_names = {"x (ab/ad)", "y (hip)", "y (knee)"};
     LegModel& lm = model.legs[leg];
@@ -232,8 +231,8 @@ RobotModel Build(const urdf::ModelInterface& urdf, const std::string& source,
       const int body = BodyIndex(leg, k);
       const int parent_body = k == 0 ? 0 : body - 1;
       model.joints[body - 1] =
-          ReadRevolute(source, urdf, joint_names[k], parents[k], links[k], axes[k],
-                       axis_names[k], parent_body, options.joint_armature_kgm2[k]);
+          ReadRevolute(source, urdf, joint_names[k], parents[k], links[k], axes[k], axis_names[k],
+                       parent_body, options.joint_armature_kgm2[k]);
       model.bodies[body] = ReadInertia(source, FindLink(source, urdf, links[k]));
       lm.bodies[k] = body;
       expected_links.insert(links[k]);
@@ -253,7 +252,8 @@ RobotModel Build(const urdf::ModelInterface& urdf, const std::string& source,
     const urdf::Pose& fp = fj.parent_to_joint_origin_transform;
     lm.foot_link = foot;
     lm.p_shank_foot = ToEigen(fp.position);
-    if (!lm.p_shank_foot.allFinite()) Fail(source, "joint '" + fj.name + "' <origin>", "non-finite");
+    if (!lm.p_shank_foot.allFinite())
+      Fail(source, "joint '" + fj.name + "' <origin>", "non-finite");
     const Eigen::Matrix3d R_shank_foot = ToEigen(fp.rotation);
     if (!foot_link.collision || !foot_link.collision->geometry ||
         foot_link.collision->geometry->type != urdf::Geometry::SPHERE) {
@@ -266,7 +266,8 @@ RobotModel Build(const urdf::ModelInterface& urdf, const std::string& source,
            "the sphere must be centred on the foot frame origin (xyz 0 0 0)");
     }
     if (!(sphere.radius > 0.0)) {
-      Fail(source, "link '" + foot + "' <sphere>", "radius must be > 0 (got " + Num(sphere.radius) + ")");
+      Fail(source, "link '" + foot + "' <sphere>",
+           "radius must be > 0 (got " + Num(sphere.radius) + ")");
     }
     if (leg == 0) {
       model.foot_radius_m = sphere.radius;

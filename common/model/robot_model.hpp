@@ -31,7 +31,7 @@ class ModelError : public std::runtime_error {
 // Mass properties of one rigid body, in its link frame.
 struct RigidBodyInertia {
   double mass_kg = 0.0;
-  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();           // CoM in the link frame [m]
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();             // CoM in the link frame [m]
   Eigen::Matrix3d inertia_com_kgm2 = Eigen::Matrix3d::Zero();  // about the CoM, link axes
 };
 
@@ -57,11 +57,11 @@ struct JointModel {
 // shape (ab/ad axis +x, hip/knee axes -y, offsets only where the closed form has them, no joint
 // frame rotations); the closed-form functions are only meaningful then.
 struct LegGeometry {
-  double l1_m = 0.0;         // ab/ad -> hip pitch offset along y (unsigned)
-  double l2_m = 0.0;         // thigh length (hip -> knee, along -z)
-  double l3_m = 0.0;         // shank length (knee -> foot point, along -z)
-  double l4_m = 0.0;         // knee -> foot lateral offset along y (unsigned, outward)
-  double side_sign = 1.0;    // +1 left legs, -1 right legs
+  double l1_m = 0.0;       // ab/ad -> hip pitch offset along y (unsigned)
+  double l2_m = 0.0;       // thigh length (hip -> knee, along -z)
+  double l3_m = 0.0;       // shank length (knee -> foot point, along -z)
+  double l4_m = 0.0;       // knee -> foot lateral offset along y (unsigned, outward)
+  double side_sign = 1.0;  // +1 left legs, -1 right legs
   bool closed_form_exact = false;
 };
 

@@ -48,49 +48,76 @@ int Run(const std::string& urdf) {
     v[i] = rs.Velocity();
   }
   double sink = 0.0;
-  const auto report = [](const char* what, double us) { std::printf("%-58s %9.3f us\n", what, us); };
+  const auto report = [](const char* what, double us) {
+    std::printf("%-58s %9.3f us\n", what, us);
+  };
 
   std::printf("model_bench: %s (thread CPU time per call, median of 31 batches)\n", urdf.c_str());
   report("full dynamics set: ComputeDynamics (M, h, g, 4 J, Jdot v, CoM)",
-         MedianMicroseconds([&](int i) {
-           ComputeDynamics(model, data, q[i % kStates], v[i % kStates]);
-           sink += data.M(7, 7) + data.Jdot_v_W_foot[0].x();
-         }, 2000));
-  report("mass matrix: ComputeMassMatrix (CRBA)", MedianMicroseconds([&](int i) {
-           ComputeMassMatrix(model, data, q[i % kStates]);
-           sink += data.M(7, 7);
-         }, 2000));
-  report("bias + gravity: ComputeBias (RNEA)", MedianMicroseconds([&](int i) {
-           ComputeBias(model, data, q[i % kStates], v[i % kStates]);
-           sink += data.h(7);
-         }, 2000));
-  report("4 foot Jacobians + Jdot v: ComputeFootJacobians", MedianMicroseconds([&](int i) {
-           ComputeFootJacobians(model, data, q[i % kStates], v[i % kStates]);
-           sink += data.J_W_foot[1](2, 7);
-         }, 2000));
-  report("leg FK + Jacobian, closed form, one leg", MedianMicroseconds([&](int i) {
-           Eigen::Vector3d p;
-           Eigen::Matrix3d J;
-           ClosedFormFootJacobianHip(model.legs[i % 4].geometry, q[i % kStates].segment<3>(kQJoints), &p, &J);
-           sink += p.z() + J(1, 1);
-         }, 20000));
-  report("leg FK + Jacobian, general chain (body frame), one leg", MedianMicroseconds([&](int i) {
-           Eigen::Vector3d p;
-           Eigen::Matrix3d J;
-           LegKinematicsBody(model, i % 4, q[i % kStates].segment<3>(kQJoints), &p, &J);
-           sink += p.z() + J(1, 1);
-         }, 20000));
-  report("leg IK, closed form, one leg", MedianMicroseconds([&](int i) {
-           Eigen::Vector3d q_leg;
-           ClosedFormLegIk(model.legs[i % 4].geometry, Eigen::Vector3d(0.01 * (i % 7), 0.07, -0.28), &q_leg);
-           sink += q_leg(2);
-         }, 20000));
+         MedianMicroseconds(
+             [&](int i) {
+               ComputeDynamics(model, data, q[i % kStates], v[i % kStates]);
+               sink += data.M(7, 7) + data.Jdot_v_W_foot[0].x();
+             },
+             2000));
+  report("mass matrix: ComputeMassMatrix (CRBA)", MedianMicroseconds(
+                                                      [&](int i) {
+                                                        ComputeMassMatrix(model, data,
+                                                                          q[i % kStates]);
+                                                        sink += data.M(7, 7);
+                                                      },
+                                                      2000));
+  report("bias + gravity: ComputeBias (RNEA)", MedianMicroseconds(
+                                                   [&](int i) {
+                                                     ComputeBias(model, data, q[i % kStates],
+                                                                 v[i % kStates]);
+                                                     sink += data.h(7);
+                                                   },
+                                                   2000));
+  report("4 foot Jacobians + Jdot v: ComputeFootJacobians",
+         MedianMicroseconds(
+             [&](int i) {
+               ComputeFootJacobians(model, data, q[i % kStates], v[i % kStates]);
+               sink += data.J_W_foot[1](2, 7);
+             },
+             2000));
+  report("leg FK + Jacobian, closed form, one leg",
+         MedianMicroseconds(
+             [&](int i) {
+               Eigen::Vector3d p;
+               Eigen::Matrix3d J;
+               ClosedFormFootJacobianHip(model.legs[i % 4].geometry,
+                                         q[i % kStates].segment<3>(kQJoints), &p, &J);
+               sink += p.z() + J(1, 1);
+             },
+             20000));
+  report("leg FK + Jacobian, general chain (body frame), one leg",
+         MedianMicroseconds(
+             [&](int i) {
+               Eigen::Vector3d p;
+               Eigen::Matrix3d J;
+               LegKinematicsBody(model, i % 4, q[i % kStates].segment<3>(kQJoints), &p, &J);
+               sink += p.z() + J(1, 1);
+             },
+             20000));
+  report("leg IK, closed form, one leg",
+         MedianMicroseconds(
+             [&](int i) {
+               Eigen::Vector3d q_leg;
+               ClosedFormLegIk(model.legs[i % 4].geometry,
+                               Eigen::Vector3d(0.01 * (i % 7), 0.07, -0.28), &q_leg);
+               sink += q_leg(2);
+             },
+             20000));
 
   test::SimbodyQuadruped simbody(model);
-  report("Simbody reference: set state + realize + calcM + residual", MedianMicroseconds([&](int i) {
-           simbody.Set(q[i % kStates], v[i % kStates]);
-           sink += simbody.M()(7, 7) + simbody.Bias()(7);
-         }, 200, 11));
+  report("Simbody reference: set state + realize + calcM + residual",
+         MedianMicroseconds(
+             [&](int i) {
+               simbody.Set(q[i % kStates], v[i % kStates]);
+               sink += simbody.M()(7, 7) + simbody.Bias()(7);
+             },
+             200, 11));
   std::printf("(checksum %g)\n", sink);
   return 0;
 }

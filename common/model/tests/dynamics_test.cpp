@@ -23,7 +23,8 @@ class DynamicsTest : public ::testing::Test {
 TEST_F(DynamicsTest, MatchesSimbody) {
   SimbodyQuadruped sim(model_);
   RandomState rs(21);
-  double worst_M = 0.0, worst_h = 0.0, worst_g = 0.0, worst_com = 0.0, worst_L = 0.0;  // com: CoM + I_B_com
+  double worst_M = 0.0, worst_h = 0.0, worst_g = 0.0, worst_com = 0.0,
+         worst_L = 0.0;  // com: CoM + I_B_com
   for (int i = 0; i < kSamples; ++i) {
     const ConfigVector q = rs.Config();
     const VelocityVector v = rs.Velocity();
@@ -33,9 +34,11 @@ TEST_F(DynamicsTest, MatchesSimbody) {
     worst_h = std::max(worst_h, RelativeError(data_.h, sim.Bias()));
     worst_com = std::max(worst_com, RelativeError(data_.p_W_com, sim.CenterOfMass()));
     worst_L = std::max(worst_L, RelativeError(data_.L_W_com, sim.CentralAngularMomentum()));
-    worst_L = std::max(worst_L, RelativeError(model_.total_mass_kg * data_.v_W_com, sim.LinearMomentum()));
+    worst_L = std::max(worst_L,
+                       RelativeError(model_.total_mass_kg * data_.v_W_com, sim.LinearMomentum()));
     const Eigen::Matrix3d& R = data_.R_W_body[0];
-    worst_com = std::max(worst_com, RelativeError(R * data_.I_B_com * R.transpose(), sim.CentralInertiaInGround()));
+    worst_com = std::max(
+        worst_com, RelativeError(R * data_.I_B_com * R.transpose(), sim.CentralInertiaInGround()));
     sim.Set(q, VelocityVector::Zero());
     worst_g = std::max(worst_g, RelativeError(data_.g, sim.Bias()));
   }
@@ -107,7 +110,9 @@ TEST_F(DynamicsTest, MassMatrixSymmetricPositiveDefiniteWithTotalMass) {
     EXPECT_LT((data_.M - data_.M.transpose()).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_EQ(Eigen::LLT<MassMatrix>(data_.M).info(), Eigen::Success);
     EXPECT_LT((data_.M.topLeftCorner<3, 3>() - model_.total_mass_kg * Eigen::Matrix3d::Identity())
-                  .cwiseAbs().maxCoeff(), 1e-12);
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-12);
     // Joints of different legs are not coupled through M.
     EXPECT_EQ((data_.M.block<3, 3>(kVJoints, kVJoints + 3).cwiseAbs().maxCoeff()), 0.0);
   }
@@ -140,10 +145,12 @@ TEST_F(DynamicsTest, CenterOfMassVelocityMatchesFiniteDifference) {
 
 TEST_F(DynamicsTest, StandingLockedInertiaIsPlausible) {
   // Stand pose: legs add to the trunk's own inertia; pitch/yaw dominate roll (long body).
-  const ConfigVector q = NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
+  const ConfigVector q =
+      NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
   ASSERT_EQ(ComputeDynamics(model_, data_, q, VelocityVector::Zero()), ModelStatus::kOk);
   const Eigen::Vector3d diag = data_.I_B_com.diagonal();
-  std::printf("stand-pose locked inertia about CoM: diag %.4f %.4f %.4f kg m^2\n", diag.x(), diag.y(), diag.z());
+  std::printf("stand-pose locked inertia about CoM: diag %.4f %.4f %.4f kg m^2\n", diag.x(),
+              diag.y(), diag.z());
   EXPECT_GT(diag.x(), model_.bodies[0].inertia_com_kgm2(0, 0));
   EXPECT_GT(diag.y(), diag.x());
   EXPECT_GT(diag.z(), diag.x());
@@ -163,10 +170,12 @@ TEST_F(DynamicsTest, StandingPoseContactPointsOnGround) {
 }
 
 TEST_F(DynamicsTest, RejectsWrongSizes) {
-  const ConfigVector q = NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
+  const ConfigVector q =
+      NeutralConfiguration(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0, -0.8, 1.6));
   const Eigen::VectorXd short_v = Eigen::VectorXd::Zero(12);
   EXPECT_EQ(ComputeDynamics(model_, data_, q, short_v), ModelStatus::kWrongSize);
-  EXPECT_EQ(InverseDynamics(model_, data_, q, VelocityVector::Zero(), short_v), ModelStatus::kWrongSize);
+  EXPECT_EQ(InverseDynamics(model_, data_, q, VelocityVector::Zero(), short_v),
+            ModelStatus::kWrongSize);
   const Eigen::VectorXd wrong_q = Eigen::VectorXd::Zero(18);
   EXPECT_EQ(ComputeBias(model_, data_, wrong_q, VelocityVector::Zero()), ModelStatus::kWrongSize);
 }

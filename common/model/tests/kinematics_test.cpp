@@ -23,7 +23,8 @@ TEST_F(KinematicsTest, ClosedFormMatchesGeneralChain) {
   double worst_p = 0.0, worst_J = 0.0;
   for (int i = 0; i < kSamples; ++i) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const Eigen::Vector3d q = M_PI * Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), rs.uniform(rs.rng));
+      const Eigen::Vector3d q =
+          M_PI * Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), rs.uniform(rs.rng));
       Eigen::Vector3d p_cf, p_gen;
       Eigen::Matrix3d J_cf, J_gen;
       ClosedFormFootJacobianHip(model_.legs[leg].geometry, q, &p_cf, &J_cf);
@@ -41,15 +42,18 @@ TEST_F(KinematicsTest, StandPoseFootUnderHip) {
   // Stand pose (0, -0.8, 1.6): thigh and shank nearly equal, foot ~0.28 m below the hip,
   // knee behind the hip (MIT's joint convention).
   Eigen::Vector3d p;
-  ASSERT_EQ(LegKinematicsHip(model_, 1, Eigen::Vector3d(0, -0.8, 1.6), &p, nullptr), ModelStatus::kOk);
+  ASSERT_EQ(LegKinematicsHip(model_, 1, Eigen::Vector3d(0, -0.8, 1.6), &p, nullptr),
+            ModelStatus::kOk);
   EXPECT_NEAR(p.x(), (0.195 - 0.209) * std::sin(0.8), 1e-12);
   EXPECT_NEAR(p.y(), 0.066, 1e-12);
   EXPECT_NEAR(p.z(), -(0.195 + 0.209) * std::cos(0.8), 1e-12);
   Eigen::Vector3d p_B;
-  ASSERT_EQ(LegKinematicsBody(model_, 2, Eigen::Vector3d(0, -0.8, 1.6), &p_B, nullptr), ModelStatus::kOk);
+  ASSERT_EQ(LegKinematicsBody(model_, 2, Eigen::Vector3d(0, -0.8, 1.6), &p_B, nullptr),
+            ModelStatus::kOk);
   EXPECT_NEAR(p_B.x(), -0.19 + p.x(), 1e-12);
   EXPECT_NEAR(p_B.y(), -0.049 - 0.066, 1e-12);
-  EXPECT_EQ(LegKinematicsHip(model_, 4, Eigen::Vector3d::Zero(), &p, nullptr), ModelStatus::kBadIndex);
+  EXPECT_EQ(LegKinematicsHip(model_, 4, Eigen::Vector3d::Zero(), &p, nullptr),
+            ModelStatus::kBadIndex);
 }
 
 TEST_F(KinematicsTest, LegJacobianMatchesCentralDifferences) {
@@ -57,7 +61,8 @@ TEST_F(KinematicsTest, LegJacobianMatchesCentralDifferences) {
   const double h = 1e-6;
   for (int i = 0; i < kSamples; ++i) {
     const int leg = i % kNumLegs;
-    const Eigen::Vector3d q = M_PI * Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), rs.uniform(rs.rng));
+    const Eigen::Vector3d q =
+        M_PI * Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), rs.uniform(rs.rng));
     Eigen::Matrix3d J;
     ASSERT_EQ(LegKinematicsBody(model_, leg, q, nullptr, &J), ModelStatus::kOk);
     for (int k = 0; k < 3; ++k) {

@@ -35,15 +35,16 @@ TEST(ModelConfigTest, GravityOverrideAndNoArmature) {
 }
 
 TEST(ModelConfigTest, RejectsUnknownArmatureAndUnknownKeys) {
-  const config::Node bad_enum = Section("robot_model:\n  urdf_file: a.urdf\n  rotor_armature: yes\n");
+  const config::Node bad_enum =
+      Section("robot_model:\n  urdf_file: a.urdf\n  rotor_armature: yes\n");
   try {
     ReadRobotModelConfig(bad_enum.Child("robot_model"));
     ADD_FAILURE();
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("rotor_armature"), std::string::npos) << e.what();
   }
-  const config::Node extra = Section(
-      "robot_model:\n  urdf_file: a.urdf\n  rotor_armature: none\n  armature: 1\n");
+  const config::Node extra =
+      Section("robot_model:\n  urdf_file: a.urdf\n  rotor_armature: none\n  armature: 1\n");
   ReadRobotModelConfig(extra.Child("robot_model"));
   EXPECT_THROW(extra.Finish(), config::ConfigError);
 }

@@ -12,7 +12,9 @@
 
 namespace tvmpc::model::test {
 
-inline std::string UrdfPath() { return std::string(TVMPC_SOURCE_DIR) + "/configs/robot/mini_cheetah.urdf"; }
+inline std::string UrdfPath() {
+  return std::string(TVMPC_SOURCE_DIR) + "/configs/robot/mini_cheetah.urdf";
+}
 
 // Random state: base anywhere within 1 m, any orientation, joints within +-pi (the algorithms
 // do not care about limits), velocities of a few units.

@@ -40,7 +40,8 @@ void ExpectModelError(const std::string& xml, const std::vector<std::string>& fr
   } catch (const ModelError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("test.urdf"), std::string::npos) << msg;
-    for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
   }
 }
 
@@ -61,7 +62,8 @@ TEST(RobotModelTest, LoadsMiniCheetahFacts) {
     EXPECT_DOUBLE_EQ(g.l4_m, 0.004);
     EXPECT_EQ(g.side_sign, (leg % 2 == 1) ? 1.0 : -1.0);
     const double sx = leg < 2 ? 1.0 : -1.0;
-    EXPECT_TRUE(m.legs[leg].p_trunk_hip.isApprox(Eigen::Vector3d(sx * 0.19, g.side_sign * 0.049, 0)));
+    EXPECT_TRUE(
+        m.legs[leg].p_trunk_hip.isApprox(Eigen::Vector3d(sx * 0.19, g.side_sign * 0.049, 0)));
     const JointModel& knee = m.joints[JointIndex(leg, 2)];
     EXPECT_EQ(knee.name, std::string(kLegNames[leg]) + "_knee_joint");
     EXPECT_DOUBLE_EQ(knee.effort_limit_nm, 26.0);
@@ -102,7 +104,8 @@ TEST(RobotModelTest, RotatedFramesDescribeTheSameRobot) {
   xml = Edit(xml, kHip, "<origin xyz=\"0 0.062 0\" rpy=\"0 0 0\"/>",
              "<origin xyz=\"0 0.062 0\" rpy=\"0 0 3.141592653589793\"/>");
   xml = Edit(xml, kHip, "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>");
-  xml = Edit(xml, "<joint name=\"FL_knee_joint\"", "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>");
+  xml =
+      Edit(xml, "<joint name=\"FL_knee_joint\"", "<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>");
   xml = Edit(xml, kThigh, "<origin xyz=\"0 -0.01472278665 -0.01840348331\" rpy=\"0 0 0\"/>",
              "<origin xyz=\"0 0.01472278665 -0.01840348331\" rpy=\"0 0 3.141592653589793\"/>");
   xml = Edit(xml, "<joint name=\"FL_foot_joint\"", "<origin xyz=\"0 0.004 -0.195\"",
@@ -213,9 +216,9 @@ TEST(RobotModelTest, RejectsAbadAboutZ) {
 }
 
 TEST(RobotModelTest, RejectsKneeAsPrismatic) {
-  ExpectModelError(Edit(ReadUrdf(), "<joint name=\"FR_knee_joint\"", "type=\"revolute\"",
-                        "type=\"prismatic\""),
-                   {"FR_knee_joint", "revolute"});
+  ExpectModelError(
+      Edit(ReadUrdf(), "<joint name=\"FR_knee_joint\"", "type=\"revolute\"", "type=\"prismatic\""),
+      {"FR_knee_joint", "revolute"});
 }
 
 TEST(RobotModelTest, RejectsKneeOnWrongParent) {

@@ -28,8 +28,7 @@ inline SimTK::Rotation ToRotation(const Eigen::Matrix3d& R) {
 class SimbodyQuadruped {
  public:
   explicit SimbodyQuadruped(const RobotModel& model)
-      : matter_(system_), forces_(system_),
-        gravity_(forces_, matter_, ToSimTK(model.gravity_W)) {
+      : matter_(system_), forces_(system_), gravity_(forces_, matter_, ToSimTK(model.gravity_W)) {
     const auto mass = [](const RigidBodyInertia& b) {
       const Eigen::Matrix3d& I = b.inertia_com_kgm2;
       const SimTK::Inertia central(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
@@ -55,19 +54,22 @@ class SimbodyQuadruped {
   void Set(const ConfigVector& q, const VelocityVector& v) {
     const Eigen::Quaterniond quat(q(3), q(4), q(5), q(6));
     const Eigen::Matrix3d R = quat.normalized().toRotationMatrix();
-    mobods_[0].setQToFitTransform(state_, SimTK::Transform(ToRotation(R), ToSimTK(Eigen::Vector3d(q.head<3>()))));
+    mobods_[0].setQToFitTransform(
+        state_, SimTK::Transform(ToRotation(R), ToSimTK(Eigen::Vector3d(q.head<3>()))));
     for (int b = 1; b < kNumBodies; ++b) mobods_[b].setOneQ(state_, 0, q(kQJoints + b - 1));
     system_.realize(state_, SimTK::Stage::Position);
     const Eigen::Vector3d omega_W = R * v.segment<3>(kVBaseAngular);
     mobods_[0].setUToFitVelocity(
-        state_, SimTK::SpatialVec(ToSimTK(omega_W), ToSimTK(Eigen::Vector3d(v.segment<3>(kVBaseLinear)))));
+        state_,
+        SimTK::SpatialVec(ToSimTK(omega_W), ToSimTK(Eigen::Vector3d(v.segment<3>(kVBaseLinear)))));
     for (int b = 1; b < kNumBodies; ++b) mobods_[b].setOneU(state_, 0, v(kVJoints + b - 1));
     system_.realize(state_, SimTK::Stage::Dynamics);
     P_.setZero();
     const int base = int(mobods_[0].getFirstUIndex(state_));
-    P_.block<3, 3>(base, kVBaseAngular) = R;                     // omega_W = R omega_B
-    P_.block<3, 3>(base + 3, kVBaseLinear).setIdentity();        // v_W
-    for (int b = 1; b < kNumBodies; ++b) P_(int(mobods_[b].getFirstUIndex(state_)), kVJoints + b - 1) = 1.0;
+    P_.block<3, 3>(base, kVBaseAngular) = R;               // omega_W = R omega_B
+    P_.block<3, 3>(base + 3, kVBaseLinear).setIdentity();  // v_W
+    for (int b = 1; b < kNumBodies; ++b)
+      P_(int(mobods_[b].getFirstUIndex(state_)), kVJoints + b - 1) = 1.0;
   }
 
   MassMatrix M() {
@@ -92,11 +94,16 @@ class SimbodyQuadruped {
     return P_.transpose() * out;
   }
 
-  Eigen::Vector3d CenterOfMass() { return ToEigen(matter_.calcSystemMassCenterLocationInGround(state_)); }
-  Eigen::Vector3d CentralAngularMomentum() { return ToEigen(matter_.calcSystemCentralMomentum(state_)[0]); }
+  Eigen::Vector3d CenterOfMass() {
+    return ToEigen(matter_.calcSystemMassCenterLocationInGround(state_));
+  }
+  Eigen::Vector3d CentralAngularMomentum() {
+    return ToEigen(matter_.calcSystemCentralMomentum(state_)[0]);
+  }
   // Whole-robot rotational inertia about the CoM, in ground axes.
   Eigen::Matrix3d CentralInertiaInGround() {
-    const SimTK::Mat33 I = matter_.calcSystemMassPropertiesInGround(state_).calcCentralInertia().toMat33();
+    const SimTK::Mat33 I =
+        matter_.calcSystemMassPropertiesInGround(state_).calcCentralInertia().toMat33();
     Eigen::Matrix3d out;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) out(r, c) = I(r, c);
