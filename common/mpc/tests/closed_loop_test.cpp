@@ -7,6 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "common/mpc/heuristics.hpp"
+#if __has_include("common/mpc/convex_mpc.hpp")
+#include "common/mpc/convex_mpc.hpp"
+#define TVMPC_HAVE_CONVEX_MPC 1
+#endif
 #include "common/mpc/tests/test_support.hpp"
 #include "common/mpc/tv_mpc.hpp"
 
@@ -75,22 +79,29 @@ struct TrotResult {
   int steps;
 };
 
-TrotResult RunTrot(TvMpc* mpc, TestGaitSpec spec, const LocomotionCommand& cmd,
-                   const TerrainPlane& ground, BodyAlignment alignment, const State& x0,
-                   int steps) {
+TrotResult RunTrot(Planner* planner, const TvMpcConfig& config, TestGaitSpec spec,
+                   const LocomotionCommand& cmd, const TerrainPlane& ground,
+                   BodyAlignment alignment, const State& x0, int steps) {
   TestGait gait(spec);
   FootholdCommand fc;
   fc.velocity_world = cmd.velocity_world;
   fc.yaw_rate_rad_s = cmd.yaw_rate_rad_s;
   fc.alignment = alignment;
-  const SrbmParams params = mpc->config().body;
+  const SrbmParams params = config.body;
   TrotResult r;
   r.steps = steps;
-  r.log = RunClosedLoop(mpc, &gait, fc, x0, steps, [&](double, const State& x, PlannerInput* in) {
-    WalkingHeuristic(params, testing::ToMeasured(params, x), cmd, ground, alignment,
-                     mpc->config().horizon, mpc->config().dt_s, &in->heuristic);
-  });
+  r.log = RunClosedLoop(planner, params, config.horizon, config.dt_s, &gait, fc, x0, steps,
+                        [&](double, const State& x, PlannerInput* in) {
+                          WalkingHeuristic(params, testing::ToMeasured(params, x), cmd, ground,
+                                           alignment, config.horizon, config.dt_s, &in->heuristic);
+                        });
   return r;
+}
+
+TrotResult RunTrot(TvMpc* mpc, TestGaitSpec spec, const LocomotionCommand& cmd,
+                   const TerrainPlane& ground, BodyAlignment alignment, const State& x0,
+                   int steps) {
+  return RunTrot(mpc, mpc->config(), spec, cmd, ground, alignment, x0, steps);
 }
 
 TEST(ClosedLoop, TrotAtHalfMetrePerSecond) {
@@ -301,6 +312,63 @@ TEST(ClosedLoop, BalancesOnItsSideAtNinetyDegreesRoll) {
   EXPECT_NEAR(std::abs(RollPitchYaw(xf.segment<4>(kQuat)).x()), M_PI / 2, 0.02);
   EXPECT_LT(log.max_friction_violation_n, kPyramidTolerance);
 }
+
+#ifdef TVMPC_HAVE_CONVEX_MPC
+// The paper's claim against the yaw-only convex MPC of [16], same inputs, same scenario: on a 30°
+// slope the baseline's world-z pyramid lets its forces leave the feet's plane pyramids, and its
+// small-angle model tracks the plane-aligned body worse.
+TEST(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
+  const double slope = 30.0 * M_PI / 180.0;
+  const TerrainPlane plane = TerrainPlane::Tilted(0.0, 0.0, -slope);
+  TestGaitSpec spec;
+  spec.pattern = TestPattern::kTrot;
+  spec.mu = 0.8;
+  spec.terrain = [plane](const Eigen::Vector3d&, double) { return plane; };
+  LocomotionCommand cmd;
+  cmd.velocity_world = 0.3 * plane.rotation.col(0);
+  cmd.yaw_rate_rad_s = 1.0;
+  const Eigen::Quaterniond q_plane = PlaneAlignedOrientation(plane.normal(), 0, 0, 0);
+  const TvMpcConfig config;
+  const State x0 = Standing(config.body, plane.point_world + 0.29 * plane.normal(), q_plane);
+  const int steps = 80;
+  TvMpc tv(config);
+  ConvexMpcConfig cc;
+  cc.horizon = config.horizon;
+  cc.dt_s = config.dt_s;
+  cc.body = config.body;
+  ConvexMpc convex(cc);
+  const TrotResult a = RunTrot(&tv, config, spec, cmd, plane, BodyAlignment::kPlane, x0, steps);
+  const TrotResult b = RunTrot(&convex, config, spec, cmd, plane, BodyAlignment::kPlane, x0, steps);
+  // RMS orientation error against the plane-aligned heading-following target, and height error.
+  auto rms = [&](const ClosedLoopLog& log, double* height_rms) {
+    double angle2 = 0;
+    double height2 = 0;
+    for (int i = steps / 2; i <= steps; ++i) {
+      const Eigen::Vector4d q = log.state[i].segment<4>(kQuat);
+      const double yaw = HeadingYaw(VectorToQuat(q));
+      const Eigen::Quaterniond target = PlaneAlignedOrientation(plane.normal(), yaw, 0, 0);
+      angle2 += std::pow(AngleBetween(q, QuatToVector(target)), 2);
+      height2 += std::pow(plane.normal().dot(log.state[i].head<3>() - plane.point_world) - 0.29, 2);
+    }
+    const int n = steps - steps / 2 + 1;
+    *height_rms = std::sqrt(height2 / n);
+    return std::sqrt(angle2 / n);
+  };
+  double h_tv = 0;
+  double h_cv = 0;
+  const double e_tv = rms(a.log, &h_tv);
+  const double e_cv = rms(b.log, &h_cv);
+  std::printf(
+      "slope 30 deg + 1 rad/s: tilt RMS tv_mpc %.4f rad vs convex_mpc %.4f rad; height RMS %.4f vs "
+      "%.4f m; plane-pyramid violation %.2g vs %.2g N; failures %d vs %d\n",
+      e_tv, e_cv, h_tv, h_cv, a.log.max_friction_violation_n, b.log.max_friction_violation_n,
+      a.log.failures, b.log.failures);
+  EXPECT_EQ(a.log.failures, 0);
+  EXPECT_LT(a.log.max_friction_violation_n, kPyramidTolerance);
+  EXPECT_LT(e_tv, e_cv);
+  EXPECT_LT(h_tv, h_cv);
+}
+#endif
 
 }  // namespace
 }  // namespace tvmpc::mpc

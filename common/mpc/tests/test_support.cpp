@@ -149,9 +149,13 @@ void TestGait::Fill(double t_now, const State& x_now, const FootholdCommand& com
 ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command,
                             const State& x0, int steps, const HeuristicFiller& heuristic,
                             int substeps) {
-  const SrbmParams& params = mpc->config().body;
-  const double dt = mpc->config().dt_s;
-  const int N = mpc->config().horizon;
+  return RunClosedLoop(mpc, mpc->config().body, mpc->config().horizon, mpc->config().dt_s, gait,
+                       command, x0, steps, heuristic, substeps);
+}
+
+ClosedLoopLog RunClosedLoop(Planner* mpc, const SrbmParams& params, int N, double dt,
+                            TestGait* gait, const FootholdCommand& command, const State& x0,
+                            int steps, const HeuristicFiller& heuristic, int substeps) {
   ClosedLoopLog log;
   State x = x0;
   PlannerInput input;

@@ -88,6 +88,10 @@ using HeuristicFiller = std::function<void(double t, const State& x, PlannerInpu
 ClosedLoopLog RunClosedLoop(TvMpc* mpc, TestGait* gait, const FootholdCommand& command,
                             const State& x0, int steps, const HeuristicFiller& heuristic,
                             int substeps = 8);
+// The same for any planner (e.g. the convex-MPC baseline), with its body, horizon and step given.
+ClosedLoopLog RunClosedLoop(Planner* planner, const SrbmParams& params, int horizon, double dt_s,
+                            TestGait* gait, const FootholdCommand& command, const State& x0,
+                            int steps, const HeuristicFiller& heuristic, int substeps = 8);
 
 // Level-ground trot at a commanded velocity and yaw rate from a standing start, stepped by hand
 // (for tests that time or instrument single Updates): Prepare() fills the planner input for the
