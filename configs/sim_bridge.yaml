@@ -25,6 +25,7 @@ motor:
   tau_ff_max_nm: 100.0
   damping_kd_nm_s_rad: 1.0     # damping mode (no command / stale command / mode 0)
   command_timeout_s: 0.1       # sim time after the last accepted low_cmd before damping mode
+  command_blend_s: 0.0         # a new command takes effect linearly over this time (driver current loop)
   coulomb_velocity_scale_rad_s: 0.1   # tanh smoothing of the URDF dry friction
 
 rotors:                        # motor rotors geared to the joints: reflected inertia gr^2 * I_spin

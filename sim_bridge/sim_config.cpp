@@ -76,6 +76,8 @@ SimConfig LoadSimConfig(const std::string& path) {
   c.motor.tau_ff_max_nm = Positive(motor, "tau_ff_max_nm");
   c.motor.damping_kd = NonNegative(motor, "damping_kd_nm_s_rad");
   c.command_timeout_s = Positive(motor, "command_timeout_s");
+  c.command_blend_s = NonNegative(motor, "command_blend_s");
+  motor.Check(c.command_blend_s <= c.time.tick_s, "command_blend_s", "a blend time no longer than time.tick_s");
   c.motor.coulomb_velocity_scale_rad_s = Positive(motor, "coulomb_velocity_scale_rad_s");
 
   const config::Node rotors = root.Child("rotors");

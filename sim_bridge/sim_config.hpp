@@ -81,6 +81,7 @@ struct SimConfig {
   MotorParams motor;                 // viscous/coulomb come from the URDF <dynamics> of each joint
   RotorConfig rotors;
   double command_timeout_s = 0.1;    // older accepted command -> damping mode
+  double command_blend_s = 0.0;      // drivers move linearly to a new command over this time (0 = step)
   ContactParams contact;
   GeometryConfig geometry;
   ImuConfig imu;

@@ -38,8 +38,12 @@ struct ContactPair {
 
 // Inputs the force elements read while the integrator runs; changed only between ticks.
 struct ForceInputs {
-  std::array<JointCommand, kNumJoints> command{};
+  std::array<JointCommand, kNumJoints> command{};   // active since blend_start_s
+  std::array<JointCommand, kNumJoints> previous{};  // active before blend_start_s
   bool damping = true;
+  bool previous_damping = true;
+  double blend_start_s = -1.0;  // the drivers move from `previous` to `command` over blend_s
+  double blend_s = 0.0;
   MotorParams motor;
   ContactParams contact;
   st::Vec3 push_force_W{0.0};
@@ -95,12 +99,17 @@ class ActuatorForce : public st::Force::Custom::Implementation {
   void calcForce(const st::State& s, st::Vector_<st::SpatialVec>&, st::Vector_<st::Vec3>&,
                  st::Vector& mobility) const override {
     const ForceInputs& in = *m_.inputs;
+    const double since = s.getTime() - in.blend_start_s;
+    const double alpha = in.blend_s > 0.0 && since < in.blend_s ? std::max(0.0, since / in.blend_s) : 1.0;
     for (int j = 0; j < kNumJoints; ++j) {
       const st::MobilizedBody::Pin& pin = m_.robot->joints[j];
       const double q = pin.getOneQ(s, 0);
       const double qd = pin.getOneU(s, 0);
-      const double tau = MotorTorque(in.command[j], in.damping, q, qd, j, in.motor) +
-                         JointFrictionTorque(qd, j, in.motor);
+      double motor = MotorTorque(in.command[j], in.damping, q, qd, j, in.motor);
+      if (alpha < 1.0) {
+        motor = alpha * motor + (1.0 - alpha) * MotorTorque(in.previous[j], in.previous_damping, q, qd, j, in.motor);
+      }
+      const double tau = motor + JointFrictionTorque(qd, j, in.motor);
       pin.applyOneMobilityForce(s, 0, tau, mobility);
     }
   }
@@ -149,6 +158,7 @@ struct SimCore::Impl {
   std::vector<ContactPair> pairs;
   Model model{};
   std::unique_ptr<st::Integrator> integrator;
+  std::array<JointCommand, kNumJoints> pending{};  // latest accepted command, applied at the next Step
   bool inputs_changed = true;
   bool have_command = false;
   double last_command_time_s = 0.0;
@@ -193,6 +203,7 @@ SimCore::SimCore(const SimConfig& config, const Terrain& terrain)
                                config.geometry.box_corner_radius_m);
   SimbodyRobot& r = *im.robot;
   im.inputs.motor = config.motor;
+  im.inputs.blend_s = config.command_blend_s;
   im.inputs.motor.viscous_nm_s_rad = r.joint_damping_nm_s_rad;
   im.inputs.motor.coulomb_nm = r.joint_friction_nm;
   im.inputs.contact = config.contact;
@@ -284,7 +295,11 @@ bool SimCore::ResetToPose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& 
   s.setTime(0.0);
   for (ContactPair& pair : im.pairs) pair.anchored = false;
   im.inputs.command = {};
+  im.inputs.previous = {};
+  im.pending = {};
   im.inputs.damping = true;
+  im.inputs.previous_damping = true;
+  im.inputs.blend_start_s = -1.0;
   im.inputs.push_end_s = -1.0;
   im.have_command = false;
   im.last_command_time_s = 0.0;
@@ -310,15 +325,7 @@ CommandCheck SimCore::SubmitCommand(const LowCmdInput& cmd) {
   }
   ++counters_.accepted;
   Impl& im = *impl_;
-  bool same = true;
-  for (int j = 0; j < kNumJoints; ++j) {
-    const JointCommand& a = im.inputs.command[j];
-    const JointCommand& b = cmd.joints[j];
-    same = same && a.mode == b.mode && a.q == b.q && a.dq == b.dq && a.kp == b.kp && a.kd == b.kd &&
-           a.tau == b.tau;
-  }
-  if (!same && config_.integrator.restart_on_command) im.inputs_changed = true;
-  im.inputs.command = cmd.joints;
+  im.pending = cmd.joints;
   im.have_command = true;
   im.last_command_time_s = time_s();
   return CommandCheck::kOk;
@@ -327,7 +334,19 @@ CommandCheck SimCore::SubmitCommand(const LowCmdInput& cmd) {
 StepStatus SimCore::Step() {
   Impl& im = *impl_;
   const bool damping = damping_mode();
-  if (damping != im.inputs.damping) im.inputs_changed = true;
+  bool same = damping == im.inputs.damping;
+  for (int j = 0; j < kNumJoints && same; ++j) {
+    const JointCommand& a = im.inputs.command[j];
+    const JointCommand& b = im.pending[j];
+    same = a.mode == b.mode && a.q == b.q && a.dq == b.dq && a.kp == b.kp && a.kd == b.kd && a.tau == b.tau;
+  }
+  if (!same) {
+    im.inputs.previous = im.inputs.command;
+    im.inputs.previous_damping = im.inputs.damping;
+    im.inputs.blend_start_s = im.integrator->getTime();
+    if (config_.integrator.restart_on_command || damping != im.inputs.damping) im.inputs_changed = true;
+  }
+  im.inputs.command = im.pending;
   im.inputs.damping = damping;
   if (im.inputs_changed) {
     // A new command is a step change of the joint torques: restart the multistep history there.

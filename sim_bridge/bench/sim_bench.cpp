@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
   const std::vector<Variant> variants = {
       {"cpodes 1e-3 (default)", integ(IntegratorMethod::kCpodes, 1e-3, false)},
       {"cpodes 1e-3 restart", integ(IntegratorMethod::kCpodes, 1e-3, true)},
+      {"cpodes blend 0.5 ms", [&](SimConfig* c) { integ(IntegratorMethod::kCpodes, 1e-3, false)(c); c->command_blend_s = 5e-4; }},
+      {"cpodes blend 1 ms", [&](SimConfig* c) { integ(IntegratorMethod::kCpodes, 1e-3, false)(c); c->command_blend_s = 1e-3; }},
       {"rk-merson 1e-3", integ(IntegratorMethod::kRungeKuttaMerson, 1e-3, true)},
       {"rotors, rk-merson 1e-3", rotors(IntegratorMethod::kRungeKuttaMerson, 1e-3)},
   };

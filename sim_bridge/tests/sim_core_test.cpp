@@ -387,21 +387,26 @@ namespace {
 // Geared rotors (optional): the reflected inertia slows a joint's response to a torque step.
 // One knee driven by a pure feed-forward torque from rest, robot held in the air (no terrain):
 // with rotors the knee's initial acceleration is several times smaller.
-double KneeAccelerationFromRest(bool rotors) {
+double KneeAccelerationFromRest(bool rotors, double blend_s = 0.0, double tau_nm = 1.0) {
   SimConfig c = testing::TestConfig();
   c.rotors.enabled = rotors;
+  c.command_blend_s = blend_s;
   c.integrator.method = IntegratorMethod::kRungeKuttaMerson;
   SimCore sim(c, Terrain{});
   Eigen::Matrix<double, kNumJoints, 1> q;
   for (int j = 0; j < kNumJoints; ++j) q[j] = kStandQ[j % 3];
   EXPECT_TRUE(sim.ResetToPose(Eigen::Vector3d(0, 0, 5), Eigen::Quaterniond::Identity(), q));
-  LowCmdInput cmd = HoldCommand(kStandQ, 0.0, 0.0);
-  cmd.joints[2].tau = 1.0;  // FR knee, N*m
+  LowCmdInput cmd = HoldCommand(kStandQ, 0.0, 0.0);  // zero torque first (the previous command)
   sim.SubmitCommand(cmd);
-  EXPECT_EQ(sim.Step(), StepStatus::kOk);  // 2 ms
+  EXPECT_EQ(sim.Step(), StepStatus::kOk);
   GroundTruthOutput gt;
   sim.GetGroundTruth(&gt);
-  return gt.dq[2] / 0.002;
+  const double qd0 = gt.dq[2];
+  cmd.joints[2].tau = tau_nm;  // FR knee
+  sim.SubmitCommand(cmd);
+  EXPECT_EQ(sim.Step(), StepStatus::kOk);  // 2 ms
+  sim.GetGroundTruth(&gt);
+  return (gt.dq[2] - qd0) / 0.002;
 }
 
 TEST(SimCore, GearedRotorsAddReflectedInertia) {
@@ -414,6 +419,22 @@ TEST(SimCore, GearedRotorsAddReflectedInertia) {
   // dry friction (0.2 N*m, tanh-smoothed) eats part of the 1 N*m at low speed: 30 % tolerance.
   const double added = 1.0 / with - 1.0 / without;
   EXPECT_NEAR(added, 9.33 * 9.33 * 63e-6, 0.3 * 9.33 * 9.33 * 63e-6);
+}
+
+}  // namespace
+}  // namespace tvmpc::sim
+
+namespace tvmpc::sim {
+namespace {
+
+// With command_blend_s = one tick, a torque step ramps in linearly over the tick: the velocity gained in
+// that tick is about half of the instantaneous step's: (2.5 - 0.2) / (5 - 0.2) = 0.48 with the 0.2 N*m
+// dry friction and a 5 N*m step.
+TEST(SimCore, CommandBlendRampsATorqueStepOverTheBlendTime) {
+  const double step = KneeAccelerationFromRest(false, 0.0, 5.0);
+  const double blended = KneeAccelerationFromRest(false, 0.002, 5.0);
+  std::printf("knee velocity gain in one tick: blended/step = %.3f\n", blended / step);
+  EXPECT_NEAR(blended / step, 0.48, 0.05);
 }
 
 }  // namespace
