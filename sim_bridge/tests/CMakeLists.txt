@@ -1,6 +1,7 @@
 # Simulator core tests (in-process, no DDS).
 tvmpc_test(sim_tests
   SOURCES sim_test_util.cpp terrain_contact_test.cpp motor_model_test.cpp sim_core_test.cpp msg_conversion_test.cpp
+          config_and_urdf_test.cpp
   DEPS tvmpc_sim_msgs LABELS unit TIMEOUT 300)
 
 # Multi-process: the tvmpc_sim_bridge executable in lockstep on a unique DDS domain.
