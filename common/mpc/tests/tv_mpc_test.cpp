@@ -1,0 +1,114 @@
+// The iteration rule of TvMpc (eq. 19), the reference_blend option, restarts and input rejection.
+#include "common/mpc/tv_mpc.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "common/mpc/tests/test_support.hpp"
+
+namespace tvmpc::mpc {
+namespace {
+
+State Normalized(State x, const Eigen::Vector4d& hemisphere) {
+  NormalizeQuaternionInto(hemisphere, &x);
+  return x;
+}
+
+TEST(TvMpc, LinearizesAroundThePreviousPredictionShiftedByOneStepWithAHeuristicTail) {
+  TvMpcConfig config;
+  TvMpc mpc(config);
+  const int N = config.horizon;
+  testing::TrotDriver driver(config.body, N, config.dt_s, Eigen::Vector3d(0.4, 0, 0), 1.0);
+  PlannerInput input;
+  PlannerOutput output;
+  driver.Prepare(0, &input);
+  ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
+  EXPECT_TRUE(mpc.last_update_restarted());
+  for (int n = 0; n <= N; ++n) {  // first call: the heuristic is the linearization point
+    EXPECT_LT((mpc.linearization()[n] - input.heuristic[n]).norm(), 1e-12) << n;
+  }
+  const PlannerOutput previous = output;
+  driver.Advance(input, output);
+  driver.Prepare(1, &input);
+  ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
+  EXPECT_FALSE(mpc.last_update_restarted());
+  for (int n = 0; n < N; ++n) {
+    const State expected =
+        Normalized(previous.predicted[n + 1], mpc.linearization()[n].segment<4>(kQuat));
+    EXPECT_LT((mpc.linearization()[n] - expected).norm(), 1e-12) << n;
+    EXPECT_NEAR(mpc.linearization()[n].segment<4>(kQuat).norm(), 1.0, 1e-12);
+    // The paper's rule: the tracking reference is the linearization point.
+    EXPECT_LT((mpc.reference()[n] - mpc.linearization()[n]).norm(), 1e-15) << n;
+  }
+  EXPECT_LT((mpc.linearization()[N] - input.heuristic[N]).norm(), 1e-12);
+  // restart = true goes back to the heuristic.
+  driver.Advance(input, output);
+  driver.Prepare(2, &input);
+  input.restart = true;
+  ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
+  EXPECT_TRUE(mpc.last_update_restarted());
+  EXPECT_LT((mpc.linearization()[3] - input.heuristic[3]).norm(), 1e-12);
+}
+
+TEST(TvMpc, ReferenceBlendOneTracksTheHeuristic) {
+  TvMpcConfig config;
+  config.reference_blend = 1.0;
+  TvMpc mpc(config);
+  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.4, 0, 0),
+                             1.0);
+  PlannerInput input;
+  PlannerOutput output;
+  for (int step = 0; step < 3; ++step) {
+    driver.Prepare(step, &input);
+    ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
+    driver.Advance(input, output);
+  }
+  for (int n = 1; n <= config.horizon; ++n) {
+    const State h = Normalized(input.heuristic[n], mpc.reference()[n].segment<4>(kQuat));
+    EXPECT_LT((mpc.reference()[n] - h).norm(), 1e-12) << n;
+  }
+  EXPECT_GT((mpc.reference()[2] - mpc.linearization()[2]).norm(), 1e-6);  // not the paper's rule
+}
+
+TEST(TvMpc, RejectsInvalidInputWithoutThrowing) {
+  TvMpcConfig config;
+  TvMpc mpc(config);
+  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d::Zero(), 0);
+  PlannerInput good;
+  PlannerOutput output;
+  driver.Prepare(0, &good);
+  PlannerInput bad = good;
+  bad.schedule.horizon = config.horizon - 1;
+  EXPECT_EQ(mpc.Update(bad, &output), PlannerStatus::kInvalidInput);
+  EXPECT_EQ(output.status, PlannerStatus::kInvalidInput);
+  bad = good;
+  for (int leg = 0; leg < kNumLegs; ++leg) bad.schedule.in_contact[0][leg] = true;
+  bad.schedule.mu[0][0] = 0.0;
+  EXPECT_EQ(mpc.Update(bad, &output), PlannerStatus::kInvalidInput);
+  bad = good;
+  bad.measured.velocity_world.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(mpc.Update(bad, &output), PlannerStatus::kInvalidInput);
+  bad = good;
+  bad.heuristic[4](kPos) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(mpc.Update(bad, &output), PlannerStatus::kInvalidInput);
+  for (int k = 0; k < config.horizon; ++k) EXPECT_EQ(output.forces[k].norm(), 0.0);
+  EXPECT_EQ(mpc.Update(good, &output), PlannerStatus::kOk);
+  EXPECT_GT(output.forces[0].norm(), 50.0);  // carries the weight
+}
+
+TEST(TvMpc, ConstructorRejectsBadConfig) {
+  TvMpcConfig config;
+  config.horizon = 1;
+  EXPECT_THROW(TvMpc{config}, std::invalid_argument);
+  config = TvMpcConfig();
+  config.friction_mu = -1;
+  EXPECT_THROW(TvMpc{config}, std::invalid_argument);
+  config = TvMpcConfig();
+  config.weights.quaternion(2) = -1;
+  EXPECT_THROW(TvMpc{config}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tvmpc::mpc
