@@ -1,6 +1,7 @@
 #include "services/hw_bridge/tests/process_helpers.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +21,7 @@ Child::Child(std::vector<std::string> argv, const std::string& log_path) {
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // even if the test binary itself crashes
     if (std::freopen(log_path.c_str(), "w", stderr) == nullptr) std::_Exit(126);
     std::vector<char*> args;
     for (auto& a : argv) args.push_back(a.data());
