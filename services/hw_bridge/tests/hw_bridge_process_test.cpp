@@ -78,7 +78,8 @@ msg::LowCmd StandCommand(uint64_t tick) {
 // Emulator + bridge + this process's DDS endpoints, all in a fresh temp dir and DDS domain.
 class Rig {
  public:
-  Rig(const std::string& name, int domain_offset, bool dry_run) {
+  // imu_roll_rad: static body roll the emulated IMU reports.
+  Rig(const std::string& name, int domain_offset, bool dry_run, double imu_roll_rad = 0.0) {
     dir_ = std::string("/tmp/tvmpc_hw_") + name + "_" + std::to_string(::getpid());
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     config_ = test::WriteEmulatedConfig(dir_);
@@ -91,7 +92,7 @@ class Rig {
     emulator_ = std::make_unique<Child>(
         std::vector<std::string>{bin + "tvmpc_hw_emulator", "--config", config_, "--record",
                                  record_, "--ready-file", dir_ + "/ready", "--imu-garbage-bytes",
-                                 "7"},
+                                 "7", "--imu-roll-rad", std::to_string(imu_roll_rad)},
         dir_ + "/emulator.log");
     if (!test::WaitForFile(dir_ + "/ready", 10.0))
       throw std::runtime_error("emulator not ready: " + dir_);
@@ -341,7 +342,8 @@ TEST(HwBridgeProcess, MissingDeviceIsASetupErrorNamingThePath) {
 }
 
 TEST(HwBridgeProcess, DryRunNeverEnablesTheMotors) {
-  Rig rig("dry", 101, true);
+  constexpr double kRoll = 0.3;  // the emulated IMU reports a body rolled by 0.3 rad about +x
+  Rig rig("dry", 101, true, kRoll);
   ASSERT_TRUE(rig.WaitForBridge(20.0))
       << "bridge not discovered; see " << rig.dir() << "/bridge.log";
   rig.StartCommands(StandCommand);
@@ -350,6 +352,13 @@ TEST(HwBridgeProcess, DryRunNeverEnablesTheMotors) {
   rig.SendEstop(false, "enable");
   ASSERT_TRUE(rig.LatestState(0.8, &s));
   EXPECT_NEAR(s.motors[2].q, 2.7, 1e-3);  // nothing moved
+  // MIP bytes -> pty -> parser -> sensor-to-body conversion -> LowState_: the roll arrives about +x
+  // and gravity's specific force is seen tilted in the body frame (a_B = R_WBᵀ (0, 0, g)).
+  EXPECT_NEAR(s.imu.quaternion[0], std::cos(kRoll / 2), 1e-5);
+  EXPECT_NEAR(s.imu.quaternion[1], std::sin(kRoll / 2), 1e-5);
+  EXPECT_NEAR(s.imu.quaternion[2], 0.0, 1e-5);
+  EXPECT_NEAR(s.imu.accelerometer[1], 9.80665 * std::sin(kRoll), 1e-4);
+  EXPECT_NEAR(s.imu.accelerometer[2], 9.80665 * std::cos(kRoll), 1e-4);
   rig.bridge().Signal(SIGINT);
   EXPECT_EQ(rig.bridge().WaitExit(5.0), 0);
   const std::vector<Record> records = ReadRecords(rig.record());
