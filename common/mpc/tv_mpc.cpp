@@ -48,7 +48,8 @@ TvMpc::TvMpc(const TvMpcConfig& config)
   result_.x.setZero(max_n);
   result_.z.setZero(max_n);
   result_.y.setZero(max_m);
-  for (auto& s : workspace_.bd) s.resize(kStateSize, kInputSize);
+  workspace_ = std::make_unique<CondensedQpWorkspace>();
+  for (auto& s : workspace_->bd) s.resize(kStateSize, kInputSize);
 }
 
 qp::Problem* TvMpc::ProblemFor(int n, int m) {
@@ -122,7 +123,7 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
   qp::Problem* problem = ProblemFor(n_vars, n_rows);
   last_problem_ = problem;
   if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, input.schedule, x0,
-                        x_lin_.data(), x_ref_.data(), &workspace_, problem)) {
+                        x_lin_.data(), x_ref_.data(), workspace_.get(), problem)) {
     has_previous_ = false;
     return finish(PlannerStatus::kInvalidInput);
   }
@@ -132,7 +133,7 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
     has_previous_ = false;
     return finish(PlannerStatus::kQpFailed);
   }
-  RolloutCondensed(input.schedule, workspace_, x0, result_.x.head(n_vars), output->forces.data(),
+  RolloutCondensed(input.schedule, *workspace_, x0, result_.x.head(n_vars), output->forces.data(),
                    output->predicted.data());
   for (int n = 0; n <= N; ++n) previous_prediction_[n] = output->predicted[n];
   has_previous_ = true;

@@ -16,6 +16,7 @@
 //            (see Update()).
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "common/mpc/condensed_qp.hpp"
@@ -59,7 +60,7 @@ class TvMpc final : public Planner {
   State weights_;
   qp::Solver solver_;
   qp::Result result_;
-  CondensedQpWorkspace workspace_;
+  std::unique_ptr<CondensedQpWorkspace> workspace_;  // ~200 kB: on the heap, not in the object
   struct CachedProblem {
     int n = -1;
     int m = -1;
