@@ -228,6 +228,40 @@ TEST(PlannerCore, TickGoingBackwardsStartsOver) {
   EXPECT_EQ(core.scheduler()->GaitAt(26 / 500.0), gait::GaitType::kStand);
 }
 
+TEST(PlannerCore, PlanesFromTerrainOrFromTheEstimate) {
+  const Eigen::Vector3d tilted = Eigen::Vector3d(-0.2, 0.0, 1.0).normalized();
+  // Known terrain: a V with different planes per leg, each with its own μ.
+  {
+    PlannerCore core(Load(ConfigText("tv_mpc")));
+    Inputs in = StandingInputs(13);
+    in.terrain.valid = true;
+    in.terrain.leg_planes[1].normal_world = tilted;
+    in.terrain.leg_planes[2].normal_world = tilted;
+    Outputs out;
+    core.Step(in, &out);
+    ASSERT_TRUE(out.plan_ready);
+    EXPECT_NEAR((out.plan.plane_rotations[1].col(2) - tilted).norm(), 0, 1e-12);
+    EXPECT_NEAR((out.plan.plane_rotations[0].col(2) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);
+  }
+  // Estimated plane: used when its quality is high enough, ignored otherwise.
+  PlannerCore core(Load(ConfigText("convex_mpc", "terrain_source: estimated\nmin_plane_quality: 0.5\n")));
+  Inputs in = StandingInputs(13);
+  in.body.plane_normal = tilted;
+  in.body.plane_quality = 0.1;
+  Outputs out;
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_NEAR((out.plan.plane_rotations[3].col(2) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);
+  in = StandingInputs(26);
+  in.body.plane_normal = tilted;
+  in.body.plane_quality = 0.9;
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR((out.plan.plane_rotations[static_cast<size_t>(leg)].col(2) - tilted).norm(), 0, 1e-12);
+  }
+}
+
 TEST(PlannerCore, LateSolveIsDegraded) {
   PlannerCore core(Load(ConfigText("tv_mpc", "", 1e-6)));
   Outputs out;
