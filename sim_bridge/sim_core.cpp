@@ -17,9 +17,10 @@ namespace st = SimTK;
 Eigen::Vector3d ToEigen(const st::Vec3& v) { return {v[0], v[1], v[2]}; }
 st::Vec3 ToVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Matrix3d ToEigen(const st::Rotation& R) {
+  const st::Mat33& mat = R.asMat33();
   Eigen::Matrix3d m;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R(r)[c];
+    for (int c = 0; c < 3; ++c) m(r, c) = mat(r, c);  // element (row, col); SimTK R(j) is column j
   return m;
 }
 st::Rotation ToRotation(const Eigen::Quaterniond& q) {

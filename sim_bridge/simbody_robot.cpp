@@ -31,9 +31,10 @@ st::Transform ToTransform(const urdf::Pose& pose) {
 }
 
 Eigen::Matrix3d ToEigen(const st::Rotation& R) {
+  const st::Mat33& mat = R.asMat33();
   Eigen::Matrix3d m;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R(r)[c];
+    for (int c = 0; c < 3; ++c) m(r, c) = mat(r, c);  // element (row, col); SimTK R(j) is column j
   return m;
 }
 Eigen::Vector3d ToEigen(const st::Vec3& v) { return {v[0], v[1], v[2]}; }

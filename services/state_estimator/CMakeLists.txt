@@ -8,3 +8,10 @@ tvmpc_warnings(tvmpc_state_estimator)
 
 tvmpc_test(estimator_tests SOURCES tests/estimator_core_test.cpp DEPS tvmpc_estimator_translation tvmpc_allocation_counter
            LABELS unit TIMEOUT 60)
+
+# Integration with the real simulator bridge (both as processes, lockstep, unique domain).
+tvmpc_test(estimator_sim_tests SOURCES tests/estimator_sim_test.cpp DEPS tvmpc_dds tvmpc_test_support
+           LABELS integration TIMEOUT 180)
+if(TARGET estimator_sim_tests)
+  add_dependencies(estimator_sim_tests tvmpc_state_estimator tvmpc_sim_bridge)
+endif()
