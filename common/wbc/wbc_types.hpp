@@ -20,6 +20,14 @@ inline constexpr int kNq = model::kNq;
 inline constexpr int kMaxContactRows = 3 * kNumLegs;  // 12
 
 using Vector12d = Eigen::Matrix<double, kNumJoints, 1>;
+using LegVectors = std::array<Eigen::Vector3d, kNumLegs>;
+
+// Four zero vectors (Eigen's default constructor leaves values uninitialised).
+inline LegVectors ZeroLegVectors() {
+  LegVectors v;
+  for (auto& x : v) x.setZero();
+  return v;
+}
 
 // Proportional/derivative gains of one 3-D task, per axis (task coordinates).
 struct TaskGains {
@@ -48,7 +56,7 @@ struct WbcCommand {
                                                       Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<double, kNumLegs> mu{0.4, 0.4, 0.4, 0.4};
   // Reaction-force feed-forward per foot in W [N] (MPC plan or gravity compensation).
-  std::array<Eigen::Vector3d, kNumLegs> force_W{};
+  LegVectors force_W = ZeroLegVectors();
   // Trunk reference: origin position/velocity/acceleration in W, orientation R_WB, angular
   // velocity and acceleration in W.
   Eigen::Vector3d body_position_W = Eigen::Vector3d::Zero();
@@ -58,9 +66,9 @@ struct WbcCommand {
   Eigen::Vector3d body_omega_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d body_alpha_W = Eigen::Vector3d::Zero();
   // Swing-foot references (foot sphere centre) in W; used for legs with stance = false.
-  std::array<Eigen::Vector3d, kNumLegs> foot_position_W{};
-  std::array<Eigen::Vector3d, kNumLegs> foot_velocity_W{};
-  std::array<Eigen::Vector3d, kNumLegs> foot_acceleration_W{};
+  LegVectors foot_position_W = ZeroLegVectors();
+  LegVectors foot_velocity_W = ZeroLegVectors();
+  LegVectors foot_acceleration_W = ZeroLegVectors();
   // WBIC floating-base weight override (<= 0: use WbcSettings::weight_floating_base), e.g.
   // 1000 in balance stand.
   double weight_floating_base = 0.0;
@@ -80,7 +88,7 @@ struct WbcOutput {
   Vector12d qd_cmd = Vector12d::Zero();    // joint velocity targets [rad/s]
   Vector12d tau_ff = Vector12d::Zero();    // joint feed-forward torques [N m]
   model::VelocityVector qdd = model::VelocityVector::Zero();  // WBIC accelerations (layout of v)
-  std::array<Eigen::Vector3d, kNumLegs> force_W{};  // final reaction forces (zero in swing) [N]
+  LegVectors force_W = ZeroLegVectors();  // final reaction forces (zero in swing) [N]
   int qp_iterations = 0;
 };
 

@@ -23,7 +23,7 @@ struct WbicResult {
   qp::Status qp_status = qp::Status::kInvalidInput;
   int iterations = 0;
   model::VelocityVector qdd = model::VelocityVector::Zero();
-  std::array<Eigen::Vector3d, kNumLegs> force_W{};  // zero for swing legs
+  LegVectors force_W = ZeroLegVectors();  // zero for swing legs
   Vector12d tau = Vector12d::Zero();
 };
 

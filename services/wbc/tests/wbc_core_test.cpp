@@ -1,0 +1,187 @@
+// WbcCore without the simulator: plan sampling, safety rules (stale/NaN/tilt/joint limits,
+// latching), gain clamping, and no allocation in Step after warm-up.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "common/service/allocation_counter.hpp"
+#include "services/wbc/plan_follower.hpp"
+#include "services/wbc/tests/core_test_support.hpp"
+
+namespace tvmpc::wbc_service {
+namespace {
+
+using M = ControlMode;
+
+// A plan at `tick` whose predicted trunk rises linearly and rotates about z at a constant rate;
+// legs FR and HL swing on odd steps (a trot-like schedule).
+PlanData MovingPlan(uint64_t tick, double dt, double z0) {
+  PlanData p;
+  p.tick = tick;
+  p.dt_s = dt;
+  p.horizon = 10;
+  for (int k = 0; k <= p.horizon; ++k) {
+    auto& x = p.predicted[static_cast<size_t>(k)];
+    x.setZero();
+    x.head<3>() = Eigen::Vector3d(0.0, 0.0, z0 + 0.01 * k);
+    x.segment<3>(3) = Eigen::Vector3d(0.0, 0.0, 0.01 / dt);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ()));
+    x.tail<4>() << q.w(), q.x(), q.y(), q.z();
+  }
+  for (int k = 0; k < p.horizon; ++k) {
+    const bool odd = (k % 2) == 1;
+    p.stance[static_cast<size_t>(k)] = {!odd, true, true, !odd};
+    for (int leg = 0; leg < 4; ++leg) {
+      p.force_W[static_cast<size_t>(k)][static_cast<size_t>(leg)] = Eigen::Vector3d(k, leg, 20.0);
+    }
+  }
+  for (int leg = 0; leg < 4; ++leg) {
+    p.swing_duration_s[static_cast<size_t>(leg)] = dt;
+    p.foothold_W[static_cast<size_t>(leg)] = Eigen::Vector3d(0.19 * (leg < 2 ? 1 : -1), 0.11 * (leg % 2 ? 1 : -1), 0.02);
+  }
+  return p;
+}
+
+TEST(PlanFollower, ForcesHoldPerStepStatesInterpolate) {
+  const PlanData p = MovingPlan(100, 0.026, 0.3);
+  PlanSample s;
+  ASSERT_TRUE(SamplePlan(p, 0.026 * 3.25, &s));
+  EXPECT_EQ(s.step, 3);
+  EXPECT_EQ(s.force_W[2], Eigen::Vector3d(3, 2, 20));
+  EXPECT_FALSE(s.stance[0]);
+  EXPECT_NEAR(s.position_W.z(), 0.3 + 0.0325, 1e-12);
+  EXPECT_NEAR(s.omega_W.z(), 0.02 / 0.026, 1e-9);
+  EXPECT_NEAR(s.orientation.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(0.065, Eigen::Vector3d::UnitZ()))),
+              0.0, 1e-12);
+  EXPECT_FALSE(SamplePlan(p, 0.026 * 10.0, &s));  // beyond the horizon
+  EXPECT_FALSE(SamplePlan(p, -0.001, &s));
+  PlanData bad = p;
+  bad.force_W[4][1].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(PlanValid(p));
+  EXPECT_FALSE(PlanValid(bad));
+}
+
+TEST(WbcCoreSafety, StaleBodyStateDampsAndLatchesUntilPassive) {
+  WbcCore core(testing::TestWbcConfig());
+  WbcOutputs out;
+  uint64_t tick = testing::BringToBalance(&core, &out);
+  ASSERT_EQ(core.mode(), M::kBalance);
+  const auto limit_ticks = static_cast<uint64_t>(core.config().safety.body_state_timeout_s * core.config().rate_hz);
+  const uint64_t body_tick = tick;
+  int tripped_after = -1;
+  for (uint64_t i = 0; i < limit_ticks + 5; ++i) {
+    WbcInputs in = testing::StandingInputs(core.config(), tick + i);
+    in.body.tick = body_tick;  // the estimator stopped
+    core.Step(in, &out);
+    if (out.safety_trip != SafetyCause::kNone) {
+      tripped_after = static_cast<int>(i);
+      break;
+    }
+  }
+  EXPECT_EQ(tripped_after, static_cast<int>(limit_ticks) + 1);
+  EXPECT_EQ(out.safety_trip, SafetyCause::kBodyStateStale);
+  EXPECT_EQ(core.mode(), M::kDamping);
+  for (const auto& m : out.motors) {
+    EXPECT_EQ(m.mode, 0);
+    EXPECT_DOUBLE_EQ(m.kd, core.config().safety.damping_kd_nm_s_rad);
+  }
+  // Fresh data again: still damping.
+  tick += 100;
+  core.Step(testing::StandingInputs(core.config(), tick), &out);
+  EXPECT_EQ(core.mode(), M::kDamping);
+  EXPECT_EQ(core.counters().safety_trips[static_cast<size_t>(SafetyCause::kBodyStateStale)], 1u);
+  HighCommandInput cmd;
+  cmd.sequence = 99;
+  cmd.mode = M::kPassive;
+  WbcInputs in = testing::StandingInputs(core.config(), ++tick);
+  in.new_command = &cmd;
+  core.Step(in, &out);
+  EXPECT_EQ(core.mode(), M::kPassive);
+  for (const auto& m : out.motors) EXPECT_EQ(m.kp + m.kd + std::abs(m.tau), 0.0);
+}
+
+struct Fault {
+  const char* name;
+  SafetyCause cause;
+  void (*apply)(WbcInputs*);
+};
+
+TEST(WbcCoreSafety, EachFaultDampsWithItsCause) {
+  const Fault faults[] = {
+      {"nan joint", SafetyCause::kNonFinite, [](WbcInputs* in) { in->joints.dq(4) = std::nan(""); }},
+      {"nan body", SafetyCause::kNonFinite, [](WbcInputs* in) { in->body.velocity_W.y() = std::nan(""); }},
+      {"tilt", SafetyCause::kTiltLimit,
+       [](WbcInputs* in) { in->body.orientation = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()); }},
+      {"joint limit", SafetyCause::kJointLimit, [](WbcInputs* in) { in->joints.q(2) = 3.1; }},
+      {"no body state", SafetyCause::kBodyStateMissing, [](WbcInputs* in) { in->has_body_state = false; }},
+  };
+  for (const Fault& f : faults) {
+    WbcCore core(testing::TestWbcConfig());
+    WbcOutputs out;
+    const uint64_t tick = testing::BringToBalance(&core, &out);
+    ASSERT_EQ(core.mode(), M::kBalance) << f.name;
+    WbcInputs in = testing::StandingInputs(core.config(), tick);
+    f.apply(&in);
+    core.Step(in, &out);
+    EXPECT_EQ(out.safety_trip, f.cause) << f.name;
+    EXPECT_EQ(core.mode(), M::kDamping) << f.name;
+    EXPECT_EQ(core.counters().total_safety_trips(), 1u) << f.name;
+  }
+}
+
+TEST(WbcCoreSafety, GainsAndTargetsAreClampedToConfigLimits) {
+  WbcConfig cfg = testing::TestWbcConfig();
+  cfg.safety.kp_max_nm_rad = 50.0;  // below the stand-up kp of 80
+  WbcCore core(cfg);
+  WbcOutputs out;
+  HighCommandInput cmd;
+  cmd.sequence = 1;
+  cmd.mode = M::kStandUp;
+  WbcInputs in = testing::StandingInputs(cfg, 0);
+  in.new_command = &cmd;
+  core.Step(in, &out);
+  ASSERT_EQ(core.mode(), M::kStandUp);
+  for (const auto& m : out.motors) EXPECT_DOUBLE_EQ(m.kp, 50.0);
+}
+
+TEST(WbcCore, StepAllocatesNothingAfterWarmUp) {
+  WbcCore core(testing::TestWbcConfig());
+  WbcOutputs out;
+  uint64_t tick = testing::BringToBalance(&core, &out);
+  const int period = core.config().planner.mpc_period_ticks;
+  const double dt = period * core.tick_s();
+  // Warm up with plans in balance, then switch to locomotion (swing legs) and measure.
+  PlanData plan = MovingPlan(tick, dt, 0.30);
+  for (int i = 0; i < 3 * period; ++i, ++tick) {
+    WbcInputs in = testing::StandingInputs(core.config(), tick);
+    if (i % period == 0) {
+      plan = MovingPlan(tick, dt, 0.30);
+      in.new_plan = &plan;
+    }
+    core.Step(in, &out);
+  }
+  ASSERT_EQ(core.mode(), M::kBalance) << SafetyCauseName(core.last_safety_cause());
+  HighCommandInput cmd;
+  cmd.sequence = 50;
+  cmd.mode = M::kLocomotion;
+  int64_t allocations = 0;
+  int wbc_ticks = 0;
+  for (int i = 0; i < 20 * period; ++i, ++tick) {
+    WbcInputs in = testing::StandingInputs(core.config(), tick);
+    if (i % period == 0) {
+      plan = MovingPlan(tick, dt, 0.30);
+      in.new_plan = &plan;
+    }
+    if (i == 0) in.new_command = &cmd;
+    const int64_t before = tvmpc::testing::AllocationCount();
+    core.Step(in, &out);
+    if (i >= 2 * period) allocations += tvmpc::testing::AllocationCount() - before;
+    wbc_ticks += core.mode() == M::kLocomotion;
+  }
+  EXPECT_EQ(core.mode(), M::kLocomotion) << SafetyCauseName(core.last_safety_cause());
+  EXPECT_EQ(wbc_ticks, 20 * period);
+  EXPECT_EQ(allocations, 0);
+}
+
+}  // namespace
+}  // namespace tvmpc::wbc_service

@@ -1,0 +1,60 @@
+#pragma once
+// Typed configuration of the WBC service (configs/wbc.yaml; every key documented in docs/wbc.md).
+// Units are in the key names. Setup-time only: LoadWbcConfig throws config::ConfigError naming
+// the file and key.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "common/model/model_config.hpp"
+#include "common/wbc/wbc_types.hpp"
+
+namespace tvmpc::wbc_service {
+
+struct JointInterpolationConfig {
+  double duration_s = 1.5;                          // time to reach the target pose
+  Eigen::Vector3d kp_nm_rad{80.0, 80.0, 80.0};      // ab/ad, hip, knee
+  Eigen::Vector3d kd_nm_s_rad{2.0, 2.0, 2.0};
+};
+
+struct PlannerLinkConfig {
+  bool expected = false;          // a planner runs in this composition (lockstep waits for plans)
+  int mpc_period_ticks = 13;      // a plan is due on ticks k with k % mpc_period_ticks == 0
+  double wait_timeout_s = 1.0;    // lockstep: wall time to wait for the plan of a due tick
+  double grace_s = 0.1;           // a late plan is followed (shifted) this long past its due time
+};
+
+struct SafetyConfig {
+  double body_state_timeout_s = 0.05;    // BodyState_ older than this (ticks x tick_s) -> damping
+  double max_tilt_rad = 0.5;             // roll/pitch beyond this in balance/locomotion -> damping
+  double joint_limit_margin_rad = 0.1;   // outside URDF limits by more -> damping
+  Eigen::Vector3d torque_limit_nm{17.0, 17.0, 26.0};  // feed-forward clamp, ab/ad, hip, knee
+  double kp_max_nm_rad = 500.0;          // gains clamped to these
+  double kd_max_nm_s_rad = 50.0;
+  double damping_kd_nm_s_rad = 1.0;      // damping mode
+  double max_foot_force_n = 350.0;       // feed-forward force clamp per axis (MIT)
+};
+
+struct WbcConfig {
+  model::RobotModelConfig robot_model;
+  double rate_hz = 500.0;                // control rate = low_state rate (500 default, 1000 option)
+  wbc::WbcSettings wbc;
+  Eigen::Vector3d joint_kp_nm_rad{3.0, 3.0, 3.0};  // joint PD under the WBC (MIT)
+  Eigen::Vector3d joint_kd_nm_s_rad{1.0, 0.2, 0.2};
+  Eigen::Vector3d stand_q_rad{0.0, -0.8, 1.6};
+  Eigen::Vector3d folded_q_rad{0.0, -1.4, 2.7};
+  JointInterpolationConfig stand_up;
+  JointInterpolationConfig lie_down;
+  double balance_weight_floating_base = 1000.0;  // WBIC base weight in balance stand
+  double default_body_height_m = 0.30;   // trunk origin above the ground when HighCmd_ gives <= 0
+  double mu = 0.4;                       // friction coefficient when no plan gives planes
+  double target_rate_m_s = 0.2;          // trunk target height/position slew rate
+  double target_rate_rad_s = 0.5;        // trunk target roll/pitch/yaw slew rate
+  double swing_height_m = 0.06;          // swing apex along the plane normal
+  PlannerLinkConfig planner;
+  SafetyConfig safety;
+};
+
+WbcConfig LoadWbcConfig(const std::string& path);
+
+}  // namespace tvmpc::wbc_service

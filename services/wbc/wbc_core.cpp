@@ -1,0 +1,373 @@
+#include "services/wbc/wbc_core.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/model/dynamics.hpp"
+
+namespace tvmpc::wbc_service {
+namespace {
+
+constexpr double kGravity = 9.81;
+
+Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                         std::atan2(R(1, 0), R(0, 0)));
+}
+
+Eigen::Quaterniond FromRollPitchYaw(const Eigen::Vector3d& rpy) {
+  return Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+}
+
+double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+// Moves `value` towards `goal` by at most `step`.
+double Slew(double value, double goal, double step) { return value + std::clamp(goal - value, -step, step); }
+
+}  // namespace
+
+const char* SafetyCauseName(SafetyCause cause) {
+  switch (cause) {
+    case SafetyCause::kNone: return "none";
+    case SafetyCause::kBodyStateMissing: return "body_state_missing";
+    case SafetyCause::kBodyStateStale: return "body_state_stale";
+    case SafetyCause::kPlanStale: return "plan_stale";
+    case SafetyCause::kNonFinite: return "non_finite_input";
+    case SafetyCause::kTiltLimit: return "tilt_limit";
+    case SafetyCause::kJointLimit: return "joint_limit";
+    case SafetyCause::kControllerFailed: return "controller_failed";
+  }
+  return "invalid";
+}
+
+WbcCore::WbcCore(const WbcConfig& config)
+    : config_(config),
+      model_(model::LoadRobotModel(config.robot_model)),
+      controller_(model_, config.wbc),
+      tick_s_(1.0 / config.rate_hz),
+      fk_data_(model_) {
+  q_.setZero();
+  v_.setZero();
+}
+
+bool WbcCore::UsesWbc(ControlMode m) const {
+  return m == ControlMode::kBalance || m == ControlMode::kLocomotion || m == ControlMode::kLeap;
+}
+
+bool WbcCore::PlanFresh() const {
+  if (!has_plan_ || tick_ < plan_.tick) return false;
+  const double late_s = static_cast<double>(tick_ - plan_.tick) * tick_s_ -
+                        config_.planner.mpc_period_ticks * tick_s_;
+  return late_s <= config_.planner.grace_s + 1e-9;
+}
+
+void WbcCore::StartInterpolation(const Eigen::Vector3d& target, const JointInterpolationConfig& c) {
+  interp_start_ = joints_.q;
+  for (int leg = 0; leg < wbc::kNumLegs; ++leg) interp_target_.segment<3>(3 * leg) = target;
+  interp_t0_ = now_s_;
+  interp_ = c;
+  interp_done_ = false;
+}
+
+void WbcCore::Enter(ControlMode mode, WbcOutputs* out) {
+  if (mode == mode_) return;
+  mode_ = mode;
+  out->mode_changed = true;
+  ++counters_.mode_changes;
+  for (auto& a : swing_active_) a = false;
+  switch (mode) {
+    case ControlMode::kStandUp: StartInterpolation(config_.stand_q_rad, config_.stand_up); break;
+    case ControlMode::kLieDown: StartInterpolation(config_.folded_q_rad, config_.lie_down); break;
+    case ControlMode::kRecoveryStand:
+      recovery_phase_ = 0;
+      StartInterpolation(config_.folded_q_rad, config_.lie_down);
+      break;
+    case ControlMode::kBalance: {
+      // Start the target at the measured trunk pose; the goal is over the feet centroid at the
+      // commanded height above the ground under the feet.
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (const auto& p : fk_data_.p_W_foot) centroid += 0.25 * p;
+      ground_z_ = centroid.z() - model_.foot_radius_m;
+      target_position_ = q_.head<3>();
+      target_rpy_ = RollPitchYaw(fk_data_.R_W_body[0]);
+      goal_position_ = Eigen::Vector3d(centroid.x(), centroid.y(), 0.0);
+      goal_rpy_.z() = target_rpy_.z();
+      break;
+    }
+    default: break;
+  }
+}
+
+void WbcCore::HandleCommand(const HighCommandInput& cmd, WbcOutputs* out) {
+  if (has_command_ && cmd.sequence <= last_sequence_) return;
+  has_command_ = true;
+  last_sequence_ = cmd.sequence;
+  command_ = cmd;
+  if (cmd.mode == mode_) return;
+  const char* reason = nullptr;
+  if (static_cast<int>(cmd.mode) >= kNumModes) {
+    reason = "unknown mode";
+  } else if (!TransitionAllowed(mode_, cmd.mode)) {
+    reason = "transition not in the table";
+  } else if (mode_ == ControlMode::kStandUp && cmd.mode == ControlMode::kBalance && !interp_done_) {
+    reason = "stand up not finished";
+  } else if ((cmd.mode == ControlMode::kLocomotion || cmd.mode == ControlMode::kLeap) && !PlanFresh()) {
+    reason = "no fresh MpcPlan_";
+  }
+  if (reason != nullptr) {
+    out->request_refused = true;
+    out->refused_request = cmd.mode;
+    out->refuse_reason = reason;
+    ++counters_.refused_requests;
+    return;
+  }
+  Enter(cmd.mode, out);
+}
+
+SafetyCause WbcCore::CheckSafety(const WbcInputs& in) const {
+  if (mode_ == ControlMode::kPassive || mode_ == ControlMode::kDamping) return SafetyCause::kNone;
+  if (!in.joints.q.allFinite() || !in.joints.dq.allFinite()) return SafetyCause::kNonFinite;
+  const double margin = config_.safety.joint_limit_margin_rad;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    const auto& joint = model_.joints[static_cast<size_t>(j)];
+    if (in.joints.q(j) < joint.lower_rad - margin || in.joints.q(j) > joint.upper_rad + margin) {
+      return SafetyCause::kJointLimit;
+    }
+  }
+  if (!UsesWbc(mode_)) return SafetyCause::kNone;
+  if (!in.has_body_state) return SafetyCause::kBodyStateMissing;
+  const BodyStateInput& b = in.body;
+  if (!b.position_W.allFinite() || !b.velocity_W.allFinite() || !b.orientation.coeffs().allFinite() ||
+      !b.omega_B.allFinite() || std::abs(b.orientation.norm() - 1.0) > 0.1) {
+    return SafetyCause::kNonFinite;
+  }
+  const double age_s = in.tick >= b.tick ? static_cast<double>(in.tick - b.tick) * tick_s_ : 0.0;
+  if (age_s > config_.safety.body_state_timeout_s) return SafetyCause::kBodyStateStale;
+  if (mode_ != ControlMode::kLeap) {
+    const Eigen::Matrix3d R = b.orientation.normalized().toRotationMatrix();
+    const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
+    if (tilt > config_.safety.max_tilt_rad) return SafetyCause::kTiltLimit;
+  }
+  const bool needs_plan = mode_ == ControlMode::kLocomotion || mode_ == ControlMode::kLeap || has_plan_;
+  if (needs_plan && !PlanFresh()) return SafetyCause::kPlanStale;
+  return SafetyCause::kNone;
+}
+
+bool WbcCore::Interpolate(WbcOutputs* out) const {
+  const double s = std::clamp((now_s_ - interp_t0_) / interp_.duration_s, 0.0, 1.0);
+  const double blend = s * s * (3.0 - 2.0 * s);
+  const double rate = s < 1.0 ? 6.0 * s * (1.0 - s) / interp_.duration_s : 0.0;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    MotorCommand& m = out->motors[static_cast<size_t>(j)];
+    const double delta = interp_target_(j) - interp_start_(j);
+    m.mode = 1;
+    m.q = interp_start_(j) + blend * delta;
+    m.dq = rate * delta;
+    m.kp = interp_.kp_nm_rad(j % 3);
+    m.kd = interp_.kd_nm_s_rad(j % 3);
+    m.tau = 0.0;
+  }
+  return s >= 1.0;
+}
+
+void WbcCore::ComputeDamping(WbcOutputs* out) const {
+  for (auto& m : out->motors) m = MotorCommand{0, 0.0, 0.0, 0.0, config_.safety.damping_kd_nm_s_rad, 0.0};
+}
+
+void WbcCore::ComputePassive(WbcOutputs* out) const {
+  for (auto& m : out->motors) m = MotorCommand{1, 0.0, 0.0, 0.0, 0.0, 0.0};
+}
+
+void WbcCore::UpdateBalanceTarget() {
+  const double height = command_.body_height_m > 0.0 ? command_.body_height_m : config_.default_body_height_m;
+  goal_position_.z() = ground_z_ + height;
+  goal_rpy_.x() = command_.roll_rad;
+  goal_rpy_.y() = command_.pitch_rad;
+  const double dp = config_.target_rate_m_s * tick_s_;
+  const double da = config_.target_rate_rad_s * tick_s_;
+  for (int i = 0; i < 3; ++i) target_position_(i) = Slew(target_position_(i), goal_position_(i), dp);
+  for (int i = 0; i < 3; ++i) {
+    target_rpy_(i) = WrapAngle(target_rpy_(i) + std::clamp(WrapAngle(goal_rpy_(i) - target_rpy_(i)), -da, da));
+  }
+}
+
+bool WbcCore::ComputeWbc(const WbcInputs& in, WbcOutputs* out) {
+  wbc::WbcCommand& c = wbc_cmd_;
+  const bool plan_ok = has_plan_ && SamplePlan(plan_, static_cast<double>(tick_ - plan_.tick) * tick_s_, &sample_);
+  if (has_plan_ && !plan_ok) {  // horizon ran out
+    ++counters_.safety_trips[static_cast<size_t>(SafetyCause::kPlanStale)];
+    last_cause_ = out->safety_trip = SafetyCause::kPlanStale;
+    return false;
+  }
+  if (plan_ok) {
+    const double late_s =
+        static_cast<double>(tick_ - plan_.tick) * tick_s_ - config_.planner.mpc_period_ticks * tick_s_;
+    out->following_late_plan = late_s > 1e-9;
+    if (out->following_late_plan) ++counters_.late_plan_ticks;
+  }
+  const double fmax = config_.safety.max_foot_force_n;
+  if (mode_ == ControlMode::kBalance) {
+    UpdateBalanceTarget();
+    c.stance = {true, true, true, true};
+    c.body_position_W = target_position_;
+    c.body_orientation = FromRollPitchYaw(target_rpy_);
+    c.body_velocity_W.setZero();
+    c.body_acceleration_W.setZero();
+    c.body_omega_W.setZero();
+    c.body_alpha_W.setZero();
+    c.weight_floating_base = config_.balance_weight_floating_base;
+    for (int leg = 0; leg < wbc::kNumLegs; ++leg) {
+      const auto l = static_cast<size_t>(leg);
+      c.force_W[l] = plan_ok ? sample_.force_W[l] : Eigen::Vector3d(0, 0, model_.total_mass_kg * kGravity / 4.0);
+      c.plane_rotation[l] = plan_ok ? plan_.plane_rotation[l] : Eigen::Matrix3d::Identity();
+      c.mu[l] = config_.mu;
+    }
+  } else {  // locomotion / leap: everything from the plan
+    c.stance = sample_.stance;
+    c.body_position_W = sample_.position_W;
+    c.body_velocity_W = sample_.velocity_W;
+    c.body_acceleration_W = sample_.acceleration_W;
+    c.body_orientation = sample_.orientation;
+    c.body_omega_W = sample_.omega_W;
+    c.body_alpha_W.setZero();
+    c.weight_floating_base = 0.0;
+    for (int leg = 0; leg < wbc::kNumLegs; ++leg) {
+      const auto l = static_cast<size_t>(leg);
+      c.force_W[l] = sample_.force_W[l];
+      c.plane_rotation[l] = plan_.plane_rotation[l];
+      c.mu[l] = config_.mu;
+      if (c.stance[l]) {
+        swing_active_[l] = false;
+        continue;
+      }
+      if (!swing_active_[l]) {
+        swing_[l].Reset(fk_data_.p_W_foot[l], plan_.foothold_W[l], now_s_, plan_.swing_duration_s[l],
+                        config_.swing_height_m, plan_.plane_rotation[l].col(2));
+        swing_active_[l] = true;
+      }
+      swing_[l].Evaluate(now_s_, &c.foot_position_W[l], &c.foot_velocity_W[l], &c.foot_acceleration_W[l]);
+    }
+  }
+  for (auto& f : c.force_W) f = f.cwiseMax(-fmax).cwiseMin(fmax);
+  const wbc::WbcStatus status = controller_.Step(q_, v_, c, &wbc_out_);
+  out->wbc_status = status;
+  if (status != wbc::WbcStatus::kOk) return false;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    MotorCommand& m = out->motors[static_cast<size_t>(j)];
+    m.mode = 1;
+    m.q = wbc_out_.q_cmd(j);
+    m.dq = wbc_out_.qd_cmd(j);
+    m.kp = config_.joint_kp_nm_rad(j % 3);
+    m.kd = config_.joint_kd_nm_s_rad(j % 3);
+    m.tau = wbc_out_.tau_ff(j);
+  }
+  (void)in;
+  return true;
+}
+
+void WbcCore::Finalize(WbcOutputs* out) {
+  bool clamped = false;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    MotorCommand& m = out->motors[static_cast<size_t>(j)];
+    const auto& joint = model_.joints[static_cast<size_t>(j)];
+    const double tau_max = config_.safety.torque_limit_nm(j % 3);
+    if (!std::isfinite(m.q) || !std::isfinite(m.dq) || !std::isfinite(m.kp) || !std::isfinite(m.kd) ||
+        !std::isfinite(m.tau)) {
+      m = MotorCommand{0, 0.0, 0.0, 0.0, config_.safety.damping_kd_nm_s_rad, 0.0};
+      continue;
+    }
+    if (std::abs(m.tau) > tau_max) clamped = true;
+    m.tau = std::clamp(m.tau, -tau_max, tau_max);
+    m.q = std::clamp(m.q, joint.lower_rad, joint.upper_rad);
+    m.kp = std::clamp(m.kp, 0.0, config_.safety.kp_max_nm_rad);
+    m.kd = std::clamp(m.kd, 0.0, config_.safety.kd_max_nm_s_rad);
+  }
+  if (clamped) ++counters_.torque_clamps;
+}
+
+void WbcCore::Step(const WbcInputs& in, WbcOutputs* out) {
+  ++counters_.ticks;
+  tick_ = in.tick;
+  now_s_ = static_cast<double>(in.tick) * tick_s_;
+  out->tick = in.tick;
+  out->mode_changed = false;
+  out->safety_trip = SafetyCause::kNone;
+  out->request_refused = false;
+  out->refuse_reason = "";
+  out->following_late_plan = false;
+  out->wbc_status = wbc::WbcStatus::kOk;
+  joints_ = in.joints;
+
+  // Generalized coordinates from the body state (identity pose without one) and the joints.
+  q_.head<3>() = in.has_body_state ? in.body.position_W : Eigen::Vector3d::Zero();
+  const Eigen::Quaterniond quat = in.has_body_state && in.body.orientation.coeffs().allFinite() &&
+                                          in.body.orientation.norm() > 0.5
+                                      ? in.body.orientation.normalized()
+                                      : Eigen::Quaterniond::Identity();
+  q_.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
+  q_.tail<wbc::kNumJoints>() = in.joints.q;
+  v_.head<3>() = in.has_body_state ? in.body.velocity_W : Eigen::Vector3d::Zero();
+  v_.segment<3>(3) = in.has_body_state ? in.body.omega_B : Eigen::Vector3d::Zero();
+  v_.tail<wbc::kNumJoints>() = in.joints.dq;
+  if (q_.allFinite() && v_.allFinite()) model::ForwardKinematics(model_, fk_data_, q_, v_);
+
+  if (in.new_plan != nullptr) {
+    if (PlanValid(*in.new_plan)) {
+      plan_ = *in.new_plan;
+      has_plan_ = true;
+      ++counters_.plans_received;
+      for (int leg = 0; leg < wbc::kNumLegs; ++leg) {
+        const auto l = static_cast<size_t>(leg);
+        if (swing_active_[l]) swing_[l].UpdateFoothold(plan_.foothold_W[l], now_s_);
+      }
+    } else {
+      ++counters_.plans_rejected;
+    }
+  }
+  if (in.new_command != nullptr) HandleCommand(*in.new_command, out);
+
+  SafetyCause cause = CheckSafety(in);
+  if (cause == SafetyCause::kNone && in.new_plan != nullptr && !PlanValid(*in.new_plan) && UsesWbc(mode_)) {
+    cause = SafetyCause::kNonFinite;
+  }
+  if (cause != SafetyCause::kNone) {
+    ++counters_.safety_trips[static_cast<size_t>(cause)];
+    last_cause_ = out->safety_trip = cause;
+    Enter(ControlMode::kDamping, out);
+  }
+
+  switch (mode_) {
+    case ControlMode::kPassive: ComputePassive(out); break;
+    case ControlMode::kDamping: ComputeDamping(out); break;
+    case ControlMode::kStandUp:
+    case ControlMode::kLieDown: interp_done_ = Interpolate(out); break;
+    case ControlMode::kRecoveryStand:
+      if (Interpolate(out)) {
+        if (recovery_phase_ == 0) {
+          recovery_phase_ = 1;
+          StartInterpolation(config_.stand_q_rad, config_.stand_up);
+        } else if (in.has_body_state) {
+          Enter(ControlMode::kBalance, out);
+        }
+      }
+      if (mode_ != ControlMode::kBalance) break;
+      [[fallthrough]];
+    case ControlMode::kBalance:
+    case ControlMode::kLocomotion:
+    case ControlMode::kLeap:
+      if (!ComputeWbc(in, out)) {
+        if (out->safety_trip == SafetyCause::kNone) {
+          ++counters_.safety_trips[static_cast<size_t>(SafetyCause::kControllerFailed)];
+          last_cause_ = out->safety_trip = SafetyCause::kControllerFailed;
+        }
+        Enter(ControlMode::kDamping, out);
+        ComputeDamping(out);
+      }
+      break;
+  }
+  Finalize(out);
+  out->mode = mode_;
+}
+
+}  // namespace tvmpc::wbc_service
