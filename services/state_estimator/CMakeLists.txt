@@ -15,3 +15,10 @@ tvmpc_test(estimator_sim_tests SOURCES tests/estimator_sim_test.cpp DEPS tvmpc_d
 if(TARGET estimator_sim_tests)
   add_dependencies(estimator_sim_tests tvmpc_state_estimator tvmpc_sim_bridge)
 endif()
+
+if(TVMPC_BUILD_BENCHMARKS)
+  add_executable(estimator_bench bench/estimator_bench.cpp)
+  target_link_libraries(estimator_bench PRIVATE tvmpc_estimator_core)
+  target_compile_definitions(estimator_bench PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tvmpc_warnings(estimator_bench)
+endif()
