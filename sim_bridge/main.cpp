@@ -108,8 +108,10 @@ class Bridge {
     return sim_.SubmitCommand(cmd_input_) == sim::CommandCheck::kOk;
   }
 
-  void HandleControl() {
-    control_reader_.TakeEach([this](const msg::SimControl& c) {
+  // Applies pending sim_control commands; true if the physics was reset.
+  bool HandleControl() {
+    bool reset = false;
+    control_reader_.TakeEach([this, &reset](const msg::SimControl& c) {
       ++controls_;
       msg::SimCommand command = msg::SimCommand::kNone;
       if (!msg::FromU8(c.command, &command)) return;
@@ -134,11 +136,14 @@ class Bridge {
                                                   c.pose.quaternion[2], c.pose.quaternion[3]),
                                q)) {
             tick_base_ = before;
+            reset = true;
+            log_.Info("reset to pose", {{"tick", static_cast<unsigned long long>(before)}});
           }
           break;
         }
       }
     });
+    return reset;
   }
 
   void UpdateHeartbeat() {
@@ -202,7 +207,8 @@ class Bridge {
       HandleControl();
       Publish();
       const uint64_t k = PublishedTick();
-      bool answered = false;
+      bool answered = answered_tick_ == k;  // answered before a pause/resume interrupted the wait
+      bool interrupted = false;  // reset, pause or resume while waiting: publish tick k again
       int64_t last_publish = start;
       while (!answered && !shutdown.requested()) {
         const int64_t now = service::MonotonicNs();
@@ -217,18 +223,22 @@ class Bridge {
         low_cmd_reader_.TakeEach([&](const msg::LowCmd& cmd) {
           if (answered || cmd.tick != k) {
             ++ignored_;
+            log_.Debug("ignored low_cmd", {{"cmd_tick", static_cast<unsigned long long>(cmd.tick)},
+                                           {"waiting_for", static_cast<unsigned long long>(k)}});
             return;
           }
           HandleCommand(cmd);  // an invalid command still answers the tick (motors keep the last command)
           answered = true;
+          answered_tick_ = k;
         });
         const bool was_paused = paused_;
-        HandleControl();
-        if (was_paused || paused_ || PublishedTick() != k) break;  // pause/reset: re-publish and wait again
+        // A reset publishes tick k again from the new state; an answer already taken still counts.
+        if (HandleControl() || was_paused || paused_) interrupted = true;
+        if (interrupted) break;
       }
       if (shutdown.requested()) break;
-      if (paused_ || PublishedTick() != k) {
-        if (paused_) shutdown.SleepFor(0.01);
+      if (paused_ || (interrupted && !answered)) {
+        if (paused_) shutdown.SleepFor(0.1);  // paused: re-publish the frozen tick at 10 Hz
         continue;
       }
       if (!answered) {
@@ -247,10 +257,13 @@ class Bridge {
         heartbeat_.SetState(msg::Lifecycle::kDegraded);
       }
       heartbeat_.RecordLoopTime(static_cast<double>(service::MonotonicNs() - start) / 1e3);
+      answered_tick_ = kNoTick;
       if (!Advance()) return kExitIntegrator;
     }
     return 0;
   }
+
+  static constexpr uint64_t kNoTick = ~uint64_t{0};
 
   SimCore& sim_;
   const service::Logger& log_;
@@ -273,6 +286,7 @@ class Bridge {
   msg::GroundTruth truth_msg_{};
   msg::LowCmd cmd_msg_{};
   uint64_t tick_base_ = 0;
+  uint64_t answered_tick_ = kNoTick;  // lockstep: tick whose low_cmd was already taken
   bool paused_ = false;
   bool last_bad_checksum_ = false;
   int64_t bad_checksum_ = 0, ignored_ = 0, controls_ = 0, lockstep_timeouts_ = 0;

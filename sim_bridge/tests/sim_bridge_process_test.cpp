@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -143,7 +144,11 @@ TEST_F(SimBridgeProcess, LockstepTicksAdvanceOnlyWithCommands) {
   EXPECT_NEAR(state.motors[2].q, 1.6, 0.2);
   // Ground truth: one sample per tick, ticks increasing up to the last one.
   std::vector<msg::GroundTruth> truth(256);
-  const size_t n = truth_reader.TakeAll(truth.data(), truth.size());
+  size_t n = 0;
+  for (int i = 0; i < 100 && (n == 0 || truth[n - 1].tick < kTicks); ++i) {  // the last sample may lag
+    truth_reader.WaitForData(50'000'000);
+    n += truth_reader.TakeAll(truth.data() + n, truth.size() - n);
+  }
   ASSERT_GT(n, 50u);
   for (size_t i = 1; i < n; ++i) EXPECT_GE(truth[i].tick, truth[i - 1].tick);
   EXPECT_EQ(truth[n - 1].tick, kTicks);
@@ -193,6 +198,73 @@ TEST_F(SimBridgeProcess, LockstepTimeoutExitsNamingTheTick) {
   EXPECT_EQ(WEXITSTATUS(status_), 3);
   const std::string err = ChildStderr();
   EXPECT_NE(err.find("no low_cmd with tick 5 on rt/mc/low_cmd"), std::string::npos) << err;
+}
+
+TEST_F(SimBridgeProcess, SimControlResetsAndPausesInLockstep) {
+  Start({"--log-level", "debug"});
+  dds::Participant participant(domain_);
+  dds::Topic<msg::LowState> state_topic(participant, msg::TopicName("mc", msg::topic::kLowState));
+  dds::Topic<msg::LowCmd> cmd_topic(participant, msg::TopicName("mc", msg::topic::kLowCmd));
+  dds::Topic<msg::GroundTruth> truth_topic(participant, msg::TopicName("mc", msg::topic::kGroundTruth));
+  dds::Topic<msg::SimControl> control_topic(participant, msg::TopicName("mc", msg::topic::kSimControl));
+  dds::Reader<msg::LowState> state_reader(participant, state_topic, dds::TopicQos(msg::topic::kLowState, true, false));
+  dds::Reader<msg::GroundTruth> truth_reader(participant, truth_topic,
+                                             dds::TopicQos(msg::topic::kGroundTruth, true, false), 64);
+  dds::Writer<msg::LowCmd> cmd_writer(participant, cmd_topic, dds::TopicQos(msg::topic::kLowCmd, true, true));
+  dds::Writer<msg::SimControl> control_writer(participant, control_topic,
+                                              dds::TopicQos(msg::topic::kSimControl, true, true));
+  ASSERT_TRUE(cmd_writer.WaitForReaders(1, 30'000'000'000LL)) << ChildStderr();
+  ASSERT_TRUE(control_writer.WaitForReaders(1, 30'000'000'000LL)) << ChildStderr();
+  msg::LowState state{};
+  uint64_t k = 0;
+  auto answer_until = [&](uint64_t last) {
+    for (; k < last; ++k) {
+      ASSERT_TRUE(WaitForTick(&state_reader, k, &state, 10.0)) << "tick " << k << "\n" << ChildStderr();
+      ASSERT_TRUE(cmd_writer.Write(StandCommand(k)));
+    }
+  };
+  answer_until(20);
+  // Reset to a standing pose at (1, 2, 0.35): ticks keep increasing, the trunk is there.
+  msg::SimControl reset{};
+  reset.command = msg::ToU8(msg::SimCommand::kResetToPose);
+  reset.pose.position[0] = 1.0;
+  reset.pose.position[1] = 2.0;
+  reset.pose.position[2] = 0.35;
+  reset.pose.quaternion[0] = 1.0;
+  const double leg_q[3] = {0.0, -0.8, 1.6};
+  for (int j = 0; j < 12; ++j) reset.pose.q[j] = leg_q[j % 3];
+  ASSERT_TRUE(control_writer.Write(reset));
+  answer_until(60);
+  msg::GroundTruth truth[64];
+  const size_t n = truth_reader.TakeAll(truth, 64);
+  ASSERT_GT(n, 0u);
+  EXPECT_NEAR(truth[n - 1].position[0], 1.0, 0.05);
+  EXPECT_NEAR(truth[n - 1].position[1], 2.0, 0.05);
+  for (size_t i = 1; i < n; ++i) EXPECT_GE(truth[i].tick, truth[i - 1].tick);
+  // Pause (racing our answer of tick 59): the tick freezes at 59 or 60 although we keep answering;
+  // resume: it advances again.
+  msg::SimControl pause{};
+  pause.command = msg::ToU8(msg::SimCommand::kPause);
+  ASSERT_TRUE(control_writer.Write(pause));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+  uint64_t max_tick = 59;
+  bool saw_paused_flag = false;
+  while (std::chrono::steady_clock::now() < until) {
+    cmd_writer.Write(StandCommand(max_tick));
+    state_reader.WaitForData(50'000'000);
+    state_reader.TakeEach([&](const msg::LowState& s) {
+      max_tick = std::max<uint64_t>(max_tick, s.tick);
+      saw_paused_flag = saw_paused_flag || (s.status_flags & msg::kLowStatePaused) != 0;
+    });
+  }
+  EXPECT_LE(max_tick, 61u);  // our answers during the pause never advance it further
+  EXPECT_TRUE(saw_paused_flag);
+  msg::SimControl resume{};
+  resume.command = msg::ToU8(msg::SimCommand::kResume);
+  ASSERT_TRUE(control_writer.Write(resume));
+  k = max_tick;
+  answer_until(max_tick + 20);
+  EXPECT_FALSE(Reaped()) << ChildStderr();
 }
 
 }  // namespace

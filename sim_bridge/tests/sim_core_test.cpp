@@ -439,3 +439,43 @@ TEST(SimCore, CommandBlendRampsATorqueStepOverTheBlendTime) {
 
 }  // namespace
 }  // namespace tvmpc::sim
+
+namespace tvmpc::sim {
+namespace {
+
+// The IMU (frame = trunk) reports the trunk orientation and the body-frame specific force for a
+// rotated trunk: catches a transposed rotation.
+TEST(SimCore, ImuOrientationMatchesGroundTruthForARotatedTrunk) {
+  SimConfig c = testing::TestConfig();
+  SimCore sim(c, Terrain{});  // in the air, t = 0: orientation only
+  Eigen::Matrix<double, kNumJoints, 1> q;
+  for (int j = 0; j < kNumJoints; ++j) q[j] = kStandQ[j % 3];
+  const Eigen::Quaterniond q_WB(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()));
+  ASSERT_TRUE(sim.ResetToPose(Eigen::Vector3d(0, 0, 3), q_WB, q));
+  LowStateOutput ls;
+  sim.Sense(&ls);
+  GroundTruthOutput gt;
+  sim.GetGroundTruth(&gt);
+  const Eigen::Quaterniond q_imu(ls.imu_quaternion_wxyz[0], ls.imu_quaternion_wxyz[1], ls.imu_quaternion_wxyz[2],
+                                 ls.imu_quaternion_wxyz[3]);
+  EXPECT_LT(q_imu.angularDistance(q_WB), 1e-9);
+  EXPECT_LT(gt.quaternion_WB.angularDistance(q_WB), 1e-9);
+  // Standing on flat ground yawed by 1 rad and rolled: gravity reaction in the body frame.
+  SimConfig s = testing::TestConfig();
+  s.initial.pose = InitialPose::kStanding;
+  s.initial.yaw_rad = 1.0;
+  SimCore standing(s, Slope(0.0, 0.8));
+  const LowCmdInput hold = HoldCommand(kStandQ, 60.0, 2.0);
+  RunTicks(&standing, 750, &hold);  // 1.5 s: settled
+  standing.Sense(&ls);
+  standing.GetGroundTruth(&gt);
+  const Eigen::Vector3d f_B = gt.quaternion_WB.toRotationMatrix().transpose() * Eigen::Vector3d(0, 0, 9.81);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ls.accel_m_s2[i], f_B[i], 0.05) << i;
+  const Eigen::Quaterniond q_imu2(ls.imu_quaternion_wxyz[0], ls.imu_quaternion_wxyz[1], ls.imu_quaternion_wxyz[2],
+                                  ls.imu_quaternion_wxyz[3]);
+  EXPECT_LT(q_imu2.angularDistance(gt.quaternion_WB), 1e-9);
+}
+
+}  // namespace
+}  // namespace tvmpc::sim
