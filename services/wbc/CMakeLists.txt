@@ -9,3 +9,9 @@ tvmpc_library(tvmpc_wbc_core
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()
+
+tvmpc_library(tvmpc_wbc_msgs SOURCES msg_translation.cpp DEPS tvmpc_wbc_core tvmpc_dds)
+add_executable(tvmpc_wbc_service main.cpp)
+target_link_libraries(tvmpc_wbc_service PRIVATE tvmpc_wbc_msgs tvmpc_service)
+target_compile_definitions(tvmpc_wbc_service PRIVATE TVMPC_WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tvmpc_warnings(tvmpc_wbc_service)
