@@ -1,0 +1,100 @@
+// Integration: tvmpc_sim_bridge, tvmpc_state_estimator and tvmpc_wbc_service as processes in
+// lockstep on a unique DDS domain. The test sends HighCmd_ stand_up then balance and reads the
+// simulator's GroundTruth_: the robot stands up from folded and balances at the default height.
+// Every child is stopped (SIGTERM, then SIGKILL) when the test ends, also on failure.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Geometry>
+
+#include "common/dds/dds.hpp"
+#include "tests/support/child_process.hpp"
+
+namespace tvmpc::wbc_service {
+namespace {
+
+const std::string kSource = TVMPC_SOURCE_DIR;
+using tvmpc::testing::ChildProcess;
+using tvmpc::testing::ReadTextFile;
+
+TEST(WbcProcess, StandsUpAndBalancesWithSimulatorAndEstimator) {
+  const unsigned domain = tvmpc::testing::TestDomainId(57);
+  setenv("CYCLONEDDS_URI", ("file://" + kSource + "/configs/dds/loopback.xml").c_str(), 1);
+  const std::string dom = std::to_string(domain);
+  const std::string log_dir = ::testing::TempDir();
+  ChildProcess sim({tvmpc::testing::BuiltExecutable("sim_bridge/tvmpc_sim_bridge"), "--config",
+                    kSource + "/configs/sim_bridge.yaml", "--lockstep", "--initial", "folded", "--domain", dom},
+                   log_dir + "/wbc_process_test_sim.log");
+  ChildProcess estimator({tvmpc::testing::BuiltExecutable("services/state_estimator/tvmpc_state_estimator"),
+                          "--config", kSource + "/configs/state_estimator.yaml", "--lockstep", "--domain", dom},
+                         log_dir + "/wbc_process_test_estimator.log");
+  ChildProcess wbc({tvmpc::testing::BuiltExecutable("services/wbc/tvmpc_wbc_service"), "--config",
+                    kSource + "/configs/wbc.yaml", "--lockstep", "--domain", dom},
+                   log_dir + "/wbc_process_test_wbc.log");
+  auto logs = [&] {
+    return "--- sim\n" + ReadTextFile(sim.log_path()) + "--- estimator\n" + ReadTextFile(estimator.log_path()) +
+           "--- wbc\n" + ReadTextFile(wbc.log_path());
+  };
+
+  dds::Participant participant(domain);
+  dds::Topic<msg::HighCmd> cmd_topic(participant, msg::TopicName("mc", msg::topic::kHighCmd));
+  dds::Topic<msg::GroundTruth> truth_topic(participant, msg::TopicName("mc", msg::topic::kGroundTruth));
+  dds::Topic<msg::LowCmd> low_cmd_topic(participant, msg::TopicName("mc", msg::topic::kLowCmd));
+  dds::Writer<msg::HighCmd> cmd_writer(participant, cmd_topic, dds::TopicQos(msg::topic::kHighCmd, true, true));
+  dds::Reader<msg::GroundTruth> truth_reader(participant, truth_topic,
+                                             dds::TopicQos(msg::topic::kGroundTruth, false, false));
+  dds::Reader<msg::LowCmd> low_cmd_reader(participant, low_cmd_topic, dds::TopicQos(msg::topic::kLowCmd, false, false));
+  ASSERT_TRUE(cmd_writer.WaitForReaders(1, 20'000'000'000)) << logs();
+  ASSERT_TRUE(truth_reader.WaitForWriters(1, 20'000'000'000)) << logs();
+
+  msg::GroundTruth truth{};
+  msg::LowCmd low_cmd{};
+  // Waits until the ground truth reaches `tick` (the lockstep runs as fast as the processes allow).
+  auto wait_tick = [&](uint64_t tick) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (truth_reader.WaitForData(100'000'000)) truth_reader.TakeLatest(&truth);
+      if (truth.tick >= tick) return true;
+    }
+    return false;
+  };
+  msg::HighCmd cmd{};
+  cmd.sequence = 1;
+  cmd.mode = msg::ToU8(msg::Mode::kStandUp);
+  ASSERT_TRUE(wait_tick(10)) << logs();
+  cmd_writer.Write(cmd);
+  ASSERT_TRUE(wait_tick(truth.tick + 1000)) << logs();  // 2 s: stand up (1.5 s) + settle
+  const double z_standing = truth.position[2];
+  cmd.sequence = 2;
+  cmd.mode = msg::ToU8(msg::Mode::kBalance);
+  cmd_writer.Write(cmd);
+  ASSERT_TRUE(wait_tick(truth.tick + 2000)) << logs();  // 4 s balance
+  // Check 1 s of balance.
+  double worst_tilt_deg = 0, min_z = 1, max_z = 0;
+  const uint64_t end = truth.tick + 500;
+  while (truth.tick < end) {
+    ASSERT_TRUE(truth_reader.WaitForData(5'000'000'000)) << logs();
+    truth_reader.TakeLatest(&truth);
+    const Eigen::Quaterniond q(truth.quaternion[0], truth.quaternion[1], truth.quaternion[2], truth.quaternion[3]);
+    worst_tilt_deg = std::max(worst_tilt_deg, std::acos(std::min(1.0, q.toRotationMatrix()(2, 2))) * 180.0 / M_PI);
+    min_z = std::min(min_z, truth.position[2]);
+    max_z = std::max(max_z, truth.position[2]);
+  }
+  ASSERT_TRUE(low_cmd_reader.WaitForData(1'000'000'000));
+  low_cmd_reader.TakeLatest(&low_cmd);
+  std::printf("processes: standing z %.4f m, balance z %.4f..%.4f m, worst tilt %.3f deg\n", z_standing, min_z, max_z,
+              worst_tilt_deg);
+  EXPECT_GT(z_standing, 0.25) << logs();
+  EXPECT_NEAR(min_z, 0.30, 0.01) << logs();
+  EXPECT_NEAR(max_z, 0.30, 0.01) << logs();
+  EXPECT_LT(worst_tilt_deg, 1.0) << logs();
+  EXPECT_TRUE(msg::VerifyChecksum(low_cmd));
+  EXPECT_EQ(low_cmd.motors[0].mode, 1) << "balance commands PD + feed-forward";
+  EXPECT_EQ(ReadTextFile(wbc.log_path()).find("safety: "), std::string::npos) << logs();
+}
+
+}  // namespace
+}  // namespace tvmpc::wbc_service
