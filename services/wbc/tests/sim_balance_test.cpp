@@ -133,3 +133,81 @@ TEST(SimBalance, TracksHeightAndAttitudeWithPlannerThenDampsWhenPlannerDies) {
 
 }  // namespace
 }  // namespace tvmpc::wbc_service
+
+namespace tvmpc::wbc_service {
+namespace {
+
+// Trot in place under a stand-in planner: every MPC period a plan with the diagonal-pair
+// schedule (0.13 s stance / 0.13 s swing), constant trunk reference at the standing pose,
+// m g shared by the stance feet, and footholds at the feet's standing positions.
+PlanData TrotInPlacePlan(const SimLoop& loop, uint64_t tick, const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q,
+                         const std::array<Eigen::Vector3d, 4>& footholds) {
+  PlanData plan = loop.ConstantStancePlan(tick, p_W, q);
+  const double cycle_s = 10 * plan.dt_s;
+  const double mg = loop.core().robot_model().total_mass_kg * 9.81;
+  for (int n = 0; n < plan.horizon; ++n) {
+    const double t = static_cast<double>(tick) * loop.core().tick_s() + (n + 0.5) * plan.dt_s;
+    const bool first_half = std::fmod(t, cycle_s) < 0.5 * cycle_s;
+    const std::array<bool, 4> stance{first_half, !first_half, !first_half, first_half};
+    plan.stance[static_cast<size_t>(n)] = stance;
+    for (int leg = 0; leg < 4; ++leg) {
+      plan.force_W[static_cast<size_t>(n)][static_cast<size_t>(leg)] =
+          stance[static_cast<size_t>(leg)] ? Eigen::Vector3d(0, 0, mg / 2) : Eigen::Vector3d::Zero();
+    }
+  }
+  for (int leg = 0; leg < 4; ++leg) {
+    plan.foothold_W[static_cast<size_t>(leg)] = footholds[static_cast<size_t>(leg)];
+    plan.swing_duration_s[static_cast<size_t>(leg)] = 0.5 * cycle_s;
+  }
+  return plan;
+}
+
+// The stand-in plan's forces have no feedback (the real MPC's do), so WBIC is told to trust the
+// task accelerations over the plan's forces (floating-base weight 1000 instead of 0.1).
+TEST(SimLocomotion, TrotsInPlaceFollowingPlans) {
+  WbcConfig cfg = testing::TestWbcConfig();
+  cfg.wbc.weight_floating_base = 1000.0;
+  SimLoop loop(cfg);
+  StandUp(&loop);
+  loop.Run(1.0);
+  const int period = loop.core().config().planner.mpc_period_ticks;
+  const Eigen::Vector3d p0 = loop.truth().position_W;
+  const Eigen::Quaterniond q0 = loop.truth().quaternion_WB;
+  const std::array<Eigen::Vector3d, 4> footholds = loop.truth().foot_position_W;
+  // Plans first (balance with plans), then the locomotion request.
+  for (int i = 0; i < 2 * period; ++i) {
+    const uint64_t tick = loop.sim().tick();
+    if (tick % static_cast<uint64_t>(period) == 0) {
+      const PlanData plan = loop.ConstantStancePlan(tick, p0, q0);
+      loop.Tick(&plan);
+    } else {
+      loop.Tick();
+    }
+  }
+  loop.Command(ControlMode::kLocomotion);
+  double max_foot_z = 0, max_tilt = 0, min_z = 1, max_xy = 0;
+  for (int i = 0; i < 1500; ++i) {  // 3 s
+    const uint64_t tick = loop.sim().tick();
+    if (tick % static_cast<uint64_t>(period) == 0) {
+      const PlanData plan = TrotInPlacePlan(loop, tick, p0, q0, footholds);
+      loop.Tick(&plan);
+    } else {
+      loop.Tick();
+    }
+    ASSERT_NE(loop.core().mode(), ControlMode::kDamping) << SafetyCauseName(loop.core().last_safety_cause());
+    for (const auto& p : loop.truth().foot_position_W) max_foot_z = std::max(max_foot_z, p.z());
+    max_tilt = std::max(max_tilt, TiltDeg(loop.truth().quaternion_WB));
+    min_z = std::min(min_z, loop.truth().position_W.z());
+    max_xy = std::max(max_xy, (loop.truth().position_W - p0).head<2>().norm());
+  }
+  std::printf("trot in place 3 s: max foot height %.3f m, max tilt %.2f deg, min trunk z %.3f m, max xy drift %.3f m\n",
+              max_foot_z, max_tilt, min_z, max_xy);
+  EXPECT_EQ(loop.core().mode(), ControlMode::kLocomotion);
+  EXPECT_GT(max_foot_z, 0.02 + 0.03) << "feet never lifted";
+  EXPECT_LT(max_tilt, 10.0);
+  EXPECT_GT(min_z, 0.25);
+  EXPECT_LT(max_xy, 0.10);
+}
+
+}  // namespace
+}  // namespace tvmpc::wbc_service

@@ -24,6 +24,7 @@ class SimLoop {
 
   sim::SimCore& sim() { return *sim_; }
   WbcCore& core() { return core_; }
+  const WbcCore& core() const { return core_; }
   const WbcOutputs& last_output() const { return out_; }
   const sim::GroundTruthOutput& truth() const { return truth_; }
   // A constant all-stance plan at the current trunk state with gravity-compensating forces
