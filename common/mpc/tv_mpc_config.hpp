@@ -17,11 +17,12 @@ namespace tvmpc::mpc {
 // paper's rule (reference = previous prediction) the command and the targets enter only through the
 // tail, so position weights must be high and the force weight low, or the body sags and drifts
 // (force 1e-5 sagged 3 cm in a 3 s trot). A quaternion component is about half an angle: weight 200
-// on q ≈ 50 per rad² on the angle.
+// on q ≈ 50 per rad² on the angle. L2_z = 20 damps the yaw-rate ripple at high turn rates (0.09 →
+// 0.007 rad/s at 4 rad/s); L2_x,y stay low, they carry m r × ṙ about the world origin.
 struct MpcWeights {
   Eigen::Vector3d position = Eigen::Vector3d(300, 300, 300);         // r [1/m²]
   Eigen::Vector3d velocity = Eigen::Vector3d(1, 1, 1);               // ṙ [s²/m²]
-  Eigen::Vector3d angular_momentum = Eigen::Vector3d(1, 1, 1);       // L2 [1/(N·m·s)²]
+  Eigen::Vector3d angular_momentum = Eigen::Vector3d(1, 1, 20);      // L2 [1/(N·m·s)²]
   Eigen::Vector4d quaternion = Eigen::Vector4d(200, 200, 200, 200);  // q (w, x, y, z)
   double force = 1e-6;  // K, every force component [1/N²]
   State StateDiagonal() const;

@@ -368,6 +368,60 @@ TEST(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
   EXPECT_LT(e_tv, e_cv);
   EXPECT_LT(h_tv, h_cv);
 }
+
+// High yaw rate on flat ground while walking: the baseline drops the gyroscopic term and holds the
+// yaw of the measured state over the horizon, which costs it roll/pitch.
+TEST(ClosedLoop, AtFourRadiansPerSecondYawRateTvMpcTracksBetterThanConvexMpc) {
+  TestGaitSpec spec;
+  spec.pattern = TestPattern::kTrot;
+  LocomotionCommand cmd;
+  cmd.velocity_world = Eigen::Vector3d(0.3, 0, 0);
+  cmd.yaw_rate_rad_s = 4.0;
+  const TvMpcConfig config;
+  const State x0 =
+      Standing(config.body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity());
+  const int steps = 80;
+  TvMpc tv(config);
+  ConvexMpcConfig cc;
+  cc.horizon = config.horizon;
+  cc.dt_s = config.dt_s;
+  cc.body = config.body;
+  ConvexMpc convex(cc);
+  const TrotResult a =
+      RunTrot(&tv, config, spec, cmd, TerrainPlane(), BodyAlignment::kLevel, x0, steps);
+  const TrotResult b =
+      RunTrot(&convex, config, spec, cmd, TerrainPlane(), BodyAlignment::kLevel, x0, steps);
+  // RMS of roll/pitch and of the yaw-rate error over the second half.
+  auto errors = [&](const ClosedLoopLog& log, double* rate_rms) {
+    double tilt2 = 0;
+    double rate2 = 0;
+    for (int i = steps / 2; i < steps; ++i) {
+      const Eigen::Vector3d rpy = RollPitchYaw(log.state[i].segment<4>(kQuat));
+      tilt2 += rpy.x() * rpy.x() + rpy.y() * rpy.y();
+      const double d =
+          std::remainder(RollPitchYaw(log.state[i + 1].segment<4>(kQuat)).z() - rpy.z(), 2 * M_PI);
+      rate2 += std::pow(d / config.dt_s - cmd.yaw_rate_rad_s, 2);
+    }
+    const int n = steps - steps / 2;
+    *rate_rms = std::sqrt(rate2 / n);
+    return std::sqrt(tilt2 / n);
+  };
+  double r_tv = 0;
+  double r_cv = 0;
+  const double t_tv = errors(a.log, &r_tv);
+  const double t_cv = errors(b.log, &r_cv);
+  std::printf(
+      "yaw 4 rad/s + 0.3 m/s: roll/pitch RMS tv_mpc %.4f vs convex_mpc %.4f rad; yaw-rate error "
+      "RMS "
+      "%.3f vs %.3f rad/s; failures %d vs %d\n",
+      t_tv, t_cv, r_tv, r_cv, a.log.failures, b.log.failures);
+  EXPECT_EQ(a.log.failures, 0);
+  EXPECT_LT(t_tv, t_cv);
+  // The per-step yaw rate: the baseline weighs yaw 40x more than roll/pitch and is tighter here
+  // (0.001 rad/s); the TV-MPC stays within a few hundredths (0.007 with the L2_z weight of 20; with
+  // weight 1 it rippled by 0.09).
+  EXPECT_LT(r_tv, 0.05);
+}
 #endif
 
 }  // namespace
