@@ -13,3 +13,4 @@ tvmpc_test(wbc_process_tests
 if(TARGET wbc_process_tests)
   add_dependencies(wbc_process_tests tvmpc_wbc_service tvmpc_sim_bridge tvmpc_state_estimator)
 endif()
+tvmpc_test(wbc_msgs_tests SOURCES msg_translation_test.cpp DEPS tvmpc_wbc_msgs LABELS unit TIMEOUT 60)
