@@ -3,6 +3,7 @@
 // the applied forces never leave the friction pyramids of their feet's planes.
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -314,6 +315,21 @@ TEST(ClosedLoop, BalancesOnItsSideAtNinetyDegreesRoll) {
 }
 
 #ifdef TVMPC_HAVE_CONVEX_MPC
+// The same trot scenario with the TV-MPC and with the convex-MPC baseline (same horizon, step,
+// body).
+std::pair<TrotResult, TrotResult> RunTvAndConvex(
+    const TvMpcConfig& config, const TestGaitSpec& spec, const LocomotionCommand& cmd,
+    const TerrainPlane& ground, BodyAlignment alignment, const State& x0, int steps) {
+  TvMpc tv(config);
+  ConvexMpcConfig cc;
+  cc.horizon = config.horizon;
+  cc.dt_s = config.dt_s;
+  cc.body = config.body;
+  ConvexMpc convex(cc);
+  return {RunTrot(&tv, config, spec, cmd, ground, alignment, x0, steps),
+          RunTrot(&convex, config, spec, cmd, ground, alignment, x0, steps)};
+}
+
 // The paper's claim against the yaw-only convex MPC of [16], same inputs, same scenario: on a 30°
 // slope the baseline's world-z pyramid lets its forces leave the feet's plane pyramids, and its
 // small-angle model tracks the plane-aligned body worse.
@@ -331,14 +347,7 @@ TEST(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
   const TvMpcConfig config;
   const State x0 = Standing(config.body, plane.point_world + 0.29 * plane.normal(), q_plane);
   const int steps = 80;
-  TvMpc tv(config);
-  ConvexMpcConfig cc;
-  cc.horizon = config.horizon;
-  cc.dt_s = config.dt_s;
-  cc.body = config.body;
-  ConvexMpc convex(cc);
-  const TrotResult a = RunTrot(&tv, config, spec, cmd, plane, BodyAlignment::kPlane, x0, steps);
-  const TrotResult b = RunTrot(&convex, config, spec, cmd, plane, BodyAlignment::kPlane, x0, steps);
+  const auto [a, b] = RunTvAndConvex(config, spec, cmd, plane, BodyAlignment::kPlane, x0, steps);
   // RMS orientation error against the plane-aligned heading-following target, and height error.
   auto rms = [&](const ClosedLoopLog& log, double* height_rms) {
     double angle2 = 0;
@@ -381,16 +390,8 @@ TEST(ClosedLoop, AtFourRadiansPerSecondYawRateTvMpcTracksBetterThanConvexMpc) {
   const State x0 =
       Standing(config.body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity());
   const int steps = 80;
-  TvMpc tv(config);
-  ConvexMpcConfig cc;
-  cc.horizon = config.horizon;
-  cc.dt_s = config.dt_s;
-  cc.body = config.body;
-  ConvexMpc convex(cc);
-  const TrotResult a =
-      RunTrot(&tv, config, spec, cmd, TerrainPlane(), BodyAlignment::kLevel, x0, steps);
-  const TrotResult b =
-      RunTrot(&convex, config, spec, cmd, TerrainPlane(), BodyAlignment::kLevel, x0, steps);
+  const auto [a, b] =
+      RunTvAndConvex(config, spec, cmd, TerrainPlane(), BodyAlignment::kLevel, x0, steps);
   // RMS of roll/pitch and of the yaw-rate error over the second half.
   auto errors = [&](const ClosedLoopLog& log, double* rate_rms) {
     double tilt2 = 0;
