@@ -1,6 +1,7 @@
 // Integration: tvmpc_sim_bridge, tvmpc_state_estimator and tvmpc_wbc_service as processes in
 // lockstep on a unique DDS domain. The test sends HighCmd_ stand_up then balance and reads the
-// simulator's GroundTruth_: the robot stands up from folded and balances at the default height.
+// simulator's GroundTruth_: the robot stands up from folded, balances at the default height, and
+// recovers from a 30 N x 0.2 s lateral push (SimControl_).
 // Every child is stopped (SIGTERM, then SIGKILL) when the test ends, also on failure.
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ const std::string kSource = TVMPC_SOURCE_DIR;
 using tvmpc::testing::ChildProcess;
 using tvmpc::testing::ReadTextFile;
 
-TEST(WbcProcess, StandsUpAndBalancesWithSimulatorAndEstimator) {
+TEST(WbcProcess, StandsUpBalancesAndRecoversFromPush) {
   const unsigned domain = tvmpc::testing::TestDomainId(57);
   setenv("CYCLONEDDS_URI", ("file://" + kSource + "/configs/dds/loopback.xml").c_str(), 1);
   const std::string dom = std::to_string(domain);
@@ -83,6 +84,37 @@ TEST(WbcProcess, StandsUpAndBalancesWithSimulatorAndEstimator) {
     min_z = std::min(min_z, truth.position[2]);
     max_z = std::max(max_z, truth.position[2]);
   }
+  // Lateral push through sim_control, then 2 s to recover.
+  dds::Topic<msg::SimControl> control_topic(participant, msg::TopicName("mc", msg::topic::kSimControl));
+  dds::Writer<msg::SimControl> control_writer(participant, control_topic,
+                                              dds::TopicQos(msg::topic::kSimControl, false, true));
+  ASSERT_TRUE(control_writer.WaitForReaders(1, 10'000'000'000)) << logs();
+  const double x_before = truth.position[0], y_before = truth.position[1];
+  msg::SimControl push{};
+  push.sequence = 1;
+  push.command = msg::ToU8(msg::SimCommand::kPush);
+  push.push_force[1] = 30.0;
+  push.duration_s = 0.2;
+  control_writer.Write(push);
+  double max_dev = 0;
+  const uint64_t push_end = truth.tick + 1000;
+  while (truth.tick < push_end) {
+    ASSERT_TRUE(truth_reader.WaitForData(5'000'000'000)) << logs();
+    truth_reader.TakeLatest(&truth);
+    max_dev = std::max(max_dev, std::hypot(truth.position[0] - x_before, truth.position[1] - y_before));
+  }
+  const Eigen::Quaterniond q_end(truth.quaternion[0], truth.quaternion[1], truth.quaternion[2], truth.quaternion[3]);
+  const double tilt_end = std::acos(std::min(1.0, q_end.toRotationMatrix()(2, 2))) * 180.0 / M_PI;
+  std::printf("processes: push 30 N x 0.2 s: max deviation %.4f m, after 2 s z %.4f m, tilt %.3f deg, xy %.4f m\n",
+              max_dev, truth.position[2], tilt_end,
+              std::hypot(truth.position[0] - x_before, truth.position[1] - y_before));
+  EXPECT_GT(max_dev, 0.002) << "push had no effect";
+  EXPECT_NEAR(truth.position[2], 0.30, 0.01);
+  EXPECT_LT(tilt_end, 1.0);
+  // The WBC holds its target in the estimator's frame, which shifts with foot slip during the push
+  // (measured 1.7 cm here; 0.7 mm in wbc_sim_tests with ground-truth state): a looser bound in xy.
+  EXPECT_LT(std::hypot(truth.position[0] - x_before, truth.position[1] - y_before), 0.03);
+
   ASSERT_TRUE(low_cmd_reader.WaitForData(1'000'000'000));
   low_cmd_reader.TakeLatest(&low_cmd);
   std::printf("processes: standing z %.4f m, balance z %.4f..%.4f m, worst tilt %.3f deg\n", z_standing, min_z, max_z,
