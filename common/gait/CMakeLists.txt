@@ -4,4 +4,4 @@ tvmpc_library(tvmpc_gait SOURCES gait_pattern.cpp gait_scheduler.cpp terrain_pla
 tvmpc_test(gait_tests
   SOURCES tests/gait_scheduler_test.cpp tests/footstep_planner_test.cpp tests/swing_trajectory_test.cpp
           tests/no_allocation_test.cpp
-  DEPS tvmpc_gait LABELS unit TIMEOUT 60)
+  DEPS tvmpc_gait tvmpc_allocation_counter LABELS unit TIMEOUT 60)

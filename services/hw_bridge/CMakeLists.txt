@@ -30,8 +30,7 @@ tvmpc_test(hw_tests
     tests/spine_device_test.cpp
     tests/msg_translation_test.cpp
     tests/hw_bridge_config_test.cpp
-    tests/alloc_counter.cpp
-  DEPS tvmpc_hw tvmpc_hw_emulation tvmpc_hw_msgs
+  DEPS tvmpc_hw tvmpc_hw_emulation tvmpc_hw_msgs tvmpc_allocation_counter
   LABELS unit
   TIMEOUT 60)
 

@@ -12,7 +12,7 @@ tvmpc_warnings(tvmpc_mpc_planner)
 
 tvmpc_test(planner_tests SOURCES tests/planner_core_test.cpp tests/plan_messages_test.cpp
            tests/planner_no_allocation_test.cpp tests/planner_closed_loop_test.cpp
-           DEPS tvmpc_planner_translation LABELS unit TIMEOUT 60)
+           DEPS tvmpc_planner_translation tvmpc_allocation_counter LABELS unit TIMEOUT 60)
 tvmpc_test(planner_process_tests SOURCES tests/planner_process_test.cpp DEPS tvmpc_dds LABELS integration TIMEOUT 120)
 if(TARGET planner_process_tests)
   add_dependencies(planner_process_tests tvmpc_mpc_planner)

@@ -1,25 +1,12 @@
 // The per-MPC-update paths of common/gait (schedule building, timing queries, swing evaluation and refresh) do not
-// allocate: a counting operator new in this test binary.
+// allocate: the counting operator new linked into this test binary (common/service/allocation_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstdint>
 
 #include "common/gait/footstep_planner.hpp"
 #include "common/gait/swing_trajectory.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "common/service/allocation_counter.hpp"
 
 namespace tvmpc::gait {
 namespace {
@@ -32,7 +19,7 @@ TEST(GaitNoAllocation, ScheduleTimingAndSwing) {
   FootPlan plan;
   SwingTrajectory swing;
   Eigen::Vector3d p, v, a;
-  const long before = g_allocations.load();
+  const int64_t before = tvmpc::testing::AllocationCount();
   double sum = 0;
   for (int k = 0; k < 100; ++k) {
     req.now_s = 0.026 * k;
@@ -49,7 +36,7 @@ TEST(GaitNoAllocation, ScheduleTimingAndSwing) {
     swing.Evaluate(req.now_s + 0.07, &p, &v, &a);
     sum += p.x() + scheduler.Timing(2, req.now_s).elapsed_s;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

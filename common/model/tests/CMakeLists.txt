@@ -1,7 +1,7 @@
 tvmpc_test(model_tests
   SOURCES robot_model_test.cpp kinematics_test.cpp dynamics_test.cpp no_allocation_test.cpp
           model_config_test.cpp
-  DEPS tvmpc_model
+  DEPS tvmpc_model tvmpc_allocation_counter
   LABELS unit
   TIMEOUT 120)
 if(TARGET model_tests)

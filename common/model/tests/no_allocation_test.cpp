@@ -1,32 +1,15 @@
-// The real-time entry points do not allocate: a counting global operator new in this test
-// binary must not move while they run (after one warm-up call).
+// The real-time entry points do not allocate: the counting global operator new linked into this
+// test binary (common/service/allocation_counter.hpp) must not move while they run (after one
+// warm-up call).
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstdint>
 
 #include "common/model/dynamics.hpp"
 #include "common/model/leg_kinematics.hpp"
 #include "common/model/tests/model_test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// GCC 12 flags free() on memory from the (replaced) operator new once it inlines across
-// call sites; the pairing is correct because the replacement above allocates with malloc.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "common/service/allocation_counter.hpp"
 
 namespace tvmpc::model::test {
 namespace {
@@ -45,7 +28,7 @@ TEST(NoAllocationTest, DynamicsAndKinematics) {
   Eigen::Matrix3d J;
   ASSERT_EQ(ComputeDynamics(model, data, q, v), ModelStatus::kOk);  // warm-up
 
-  const long before = g_allocations.load();
+  const int64_t before = tvmpc::testing::AllocationCount();
   for (int i = 0; i < 10; ++i) {
     ComputeDynamics(model, data, q, v);
     ComputeDynamics(model, data, q_dynamic, v_dynamic);
@@ -62,7 +45,7 @@ TEST(NoAllocationTest, DynamicsAndKinematics) {
       ClosedFormLegIk(model.legs[leg].geometry, p, &q_leg);
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 0);
 }
 
 }  // namespace

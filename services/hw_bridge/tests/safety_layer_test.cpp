@@ -7,8 +7,8 @@
 #include <limits>
 #include <new>
 
+#include "common/service/allocation_counter.hpp"
 #include "services/hw_bridge/safety_layer.hpp"
-#include "services/hw_bridge/tests/alloc_counter.hpp"
 
 namespace tvmpc::hw {
 namespace {
@@ -230,9 +230,9 @@ TEST(SafetyLayer, StepDoesNotAllocate) {
   Harness h(TestConfig());
   const LowCommand cmd = StandCommand();
   h.Tick(&cmd, true);
-  test::AllocationCounter counter;
+  const int64_t allocations_before = tvmpc::testing::AllocationCount();
   for (int k = 0; k < 200; ++k) h.Tick(k < 100 ? &cmd : nullptr);
-  EXPECT_EQ(counter.count(), 0U);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - allocations_before, 0);
 }
 
 }  // namespace

@@ -11,10 +11,10 @@
 #include <memory>
 #include <thread>
 
+#include "common/service/allocation_counter.hpp"
 #include "services/hw_bridge/emulator/spine_board_emulator.hpp"
 #include "services/hw_bridge/hw_bridge_core.hpp"
 #include "services/hw_bridge/spine_device.hpp"
-#include "services/hw_bridge/tests/alloc_counter.hpp"
 
 namespace tvmpc::hw {
 namespace {
@@ -197,12 +197,12 @@ TEST(HwBridgeCore, StepDoesNotAllocateAndReportsFlags) {
   in.command = &cmd;
   HwBridgeOutputs out;
   core.Step(in, &out);
-  test::AllocationCounter counter;
+  const int64_t allocations_before = tvmpc::testing::AllocationCount();
   for (int k = 0; k < 100; ++k) {
     in.now_s += 0.002;
     core.Step(in, &out);
   }
-  EXPECT_EQ(counter.count(), 0U);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - allocations_before, 0);
   EXPECT_TRUE(out.low_state.imu_fault);
   EXPECT_TRUE(out.low_state.cmd_bad_checksum);
   EXPECT_FALSE(out.low_state.motor_fault);

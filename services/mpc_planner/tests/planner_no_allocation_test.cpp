@@ -1,24 +1,12 @@
 // PlannerCore::Step does not allocate once warmed up (a trot cycle and a leap met once), for both planners:
-// counting operator new in this test binary.
+// the counting operator new linked into this test binary (common/service/allocation_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cstdint>
 
 #include "common/config/yaml_config.hpp"
+#include "common/service/allocation_counter.hpp"
 #include "services/mpc_planner/planner_core.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace tvmpc::planner {
 namespace {
@@ -46,7 +34,7 @@ TEST_P(NoAllocation, StepAfterWarmUp) {
   Outputs out;
   std::uint64_t tick = 0;
   for (int i = 0; i < 30; ++i) core.Step(Trotting(tick += 13), &out);  // stand → trot transition, trot cycles
-  const long before = g_allocations.load();
+  const int64_t before = tvmpc::testing::AllocationCount();
   int plans = 0;
   for (int i = 0; i < 30; ++i) {
     Inputs in = Trotting(tick += 13);
@@ -54,7 +42,7 @@ TEST_P(NoAllocation, StepAfterWarmUp) {
     core.Step(in, &out);
     plans += out.plan_ready ? 1 : 0;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 0);
   EXPECT_EQ(plans, 30);
   EXPECT_EQ(core.degraded_count(), 1);
 }
