@@ -1,0 +1,45 @@
+# sim_trot with the convex-MPC baseline (configs/mpc_planner_convex.yaml) for comparisons with the
+# TV-MPC; default scenario configs/scenarios/trot_forward.yaml.
+#   deploy/launch sim_trot_convex --lockstep --summary out/convex.json
+name: sim_trot_convex
+description: sim_trot with the convex-MPC baseline planner (MIT [16]) instead of the TV-MPC
+robot: mc
+dds_profile: configs/dds/loopback.xml
+domain: auto
+time_mode: realtime
+stop_grace_s: 5
+heartbeat_timeout_s: 30
+processes:
+  - name: sim_bridge
+    executable: sim_bridge/tvmpc_sim_bridge
+    config: configs/sim_bridge.yaml
+    lockstep_args: [--lockstep]
+  - name: state_estimator
+    executable: services/state_estimator/tvmpc_state_estimator
+    config: configs/state_estimator.yaml
+    lockstep_args: [--lockstep]
+    after: sim_bridge
+  - name: mpc_planner
+    executable: services/mpc_planner/tvmpc_mpc_planner
+    config: configs/mpc_planner_convex.yaml
+    lockstep_args: [--lockstep]
+    after: state_estimator
+  - name: wbc
+    executable: services/wbc/tvmpc_wbc_service
+    config: configs/wbc_with_planner.yaml
+    lockstep_args: [--lockstep]
+    after: [state_estimator, mpc_planner]
+  - name: recorder
+    executable: services/recorder/tvmpc_recorder
+    record_arg: --output
+    after: sim_bridge
+    required: false
+  - name: commander
+    executable: services/commander/tvmpc_commander
+    config: configs/commander.yaml
+    args: [--scenario, "{repo}/configs/scenarios/trot_forward.yaml"]
+    lockstep_args: [--lockstep]
+    after: [wbc, mpc_planner, state_estimator, sim_bridge]
+    scenario_arg: --scenario
+    summary_arg: --summary
+    terminal: true

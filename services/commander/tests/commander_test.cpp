@@ -1,0 +1,320 @@
+// Commander core without DDS: scenario loading (strict), timeline ramps, command pacing, metrics
+// on synthetic trajectories with known answers, verdicts, summary JSON, teleop mapping.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "services/commander/commander_config.hpp"
+#include "services/commander/commander_core.hpp"
+#include "services/commander/commander_messages.hpp"
+#include "services/commander/scenario.hpp"
+#include "services/commander/summary_json.hpp"
+#include "services/commander/teleop.hpp"
+
+namespace tvmpc::commander {
+namespace {
+
+constexpr double kTick = 0.002;
+
+const char* kWalk = R"(
+name: walk
+phases:
+  - {name: up, mode: stand_up, duration_s: 1.0}
+  - {name: trot, mode: locomotion, gait: trot, duration_s: 4.0, ramp_s: 1.0, velocity_body_m_s: [0.5, 0, 0],
+     measure: true}
+  - {name: rest, mode: balance, duration_s: 1.0}
+success:
+  distance_tolerance_fraction: 0.15
+  max_mean_lateral_drift_m: 0.2
+)";
+
+Scenario Load(const std::string& text) { return LoadScenario(config::Node::FromString(text, "test.yaml")); }
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    Load(text);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, LoadsPhasesAndCriteria) {
+  const Scenario s = Load(kWalk);
+  ASSERT_EQ(s.phases.size(), 3u);
+  EXPECT_EQ(s.phases[1].gait, Gait::kTrot);
+  EXPECT_EQ(s.phases[1].mode, Mode::kLocomotion);
+  EXPECT_DOUBLE_EQ(s.phases[1].velocity_body_m_s.x(), 0.5);
+  EXPECT_TRUE(s.phases[1].measure);
+  EXPECT_DOUBLE_EQ(s.total_duration_s(), 6.0);
+  ASSERT_TRUE(s.success.distance_tolerance_fraction.has_value());
+  EXPECT_DOUBLE_EQ(*s.success.distance_tolerance_fraction, 0.15);
+  EXPECT_FALSE(s.success.heading_tolerance_fraction.has_value());
+}
+
+TEST(Scenario, ShippedScenariosLoad) {
+  for (const char* name : {"walk_demo", "stand_balance", "trot_forward", "trot_turn", "bound_in_place", "pronk_in_place"}) {
+    const std::string path = std::string(TVMPC_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
+    EXPECT_NO_THROW(LoadScenarioFile(path)) << path;
+  }
+  EXPECT_NO_THROW(LoadCommanderConfigFile(std::string(TVMPC_SOURCE_DIR) + "/configs/commander.yaml"));
+  EXPECT_NO_THROW(LoadCommanderConfigFile(std::string(TVMPC_SOURCE_DIR) + "/configs/commander_hw.yaml"));
+}
+
+TEST(Scenario, ErrorsNameTheKey) {
+  EXPECT_NE(ErrorOf("name: x\nphases:\n  - {name: a, mode: stand_up, duration_s: 1, speeed: 2}\n").find("speeed"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nphases:\n  - {name: a, mode: flying, duration_s: 1}\n").find("mode"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nphases:\n  - {name: a, mode: balance, duration_s: -1}\n").find("duration_s"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nphases:\n  - {name: a, mode: balance, duration_s: 1, velocity_body_m_s: [1, 0, 0]}\n")
+                .find("velocity_body_m_s"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nphases:\n  - {name: a, mode: balance, duration_s: 1}\nsuccess: {max_tilt_rad: 0.1}\n")
+                .find("success"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nphases:\n  - {name: a, mode: leap, duration_s: 1}\n").find("leap"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: x\nphases: []\n").find("phases"), std::string::npos);
+}
+
+TEST(Timeline, PhasesAndRamp) {
+  const Scenario s = Load(kWalk);
+  EXPECT_EQ(PhaseAt(s, 0.5), 0);
+  EXPECT_EQ(PhaseAt(s, 1.0), 1);
+  EXPECT_EQ(PhaseAt(s, 5.5), 2);
+  EXPECT_EQ(PhaseAt(s, 99.0), 2);
+  EXPECT_NEAR(CommandAt(s, 1.5).velocity_body_m_s.x(), 0.25, 1e-12);  // halfway up the ramp
+  EXPECT_NEAR(CommandAt(s, 3.0).velocity_body_m_s.x(), 0.5, 1e-12);
+  EXPECT_EQ(CommandAt(s, 5.5).mode, Mode::kBalance);
+  EXPECT_EQ(CommandAt(s, 5.5).velocity_body_m_s.norm(), 0.0);
+  EXPECT_TRUE(CommandedAt(s, 2.0).measure);
+  EXPECT_FALSE(CommandedAt(s, 0.5).measure);
+}
+
+// Drives the core with a trunk that does exactly what is commanded (plus optional disturbances)
+// at 500 Hz, starting at sim time t0 (the core must rebase time).
+struct ScenarioRun {
+  explicit ScenarioRun(const std::string& text) : core(Load(text), CommanderSettings{}) {}
+  // f(t, &sample) adjusts the sample before it is fed.
+  template <typename F>
+  void Play(double t0, F&& f, int max_ticks = 100000) {
+    MotionSample m;
+    m.position_W = {1.0, 2.0, 0.29};
+    for (int k = 0; k < max_ticks && !core.finished(); ++k) {
+      const double t = k * kTick;
+      const HighCommand c = CommandAt(core.scenario(), t);
+      m.time_s = t0 + t;
+      m.velocity_W = m.orientation * c.velocity_body_m_s;
+      m.omega_W = Eigen::Vector3d(0, 0, c.yaw_rate_rad_s);
+      f(t, &m);
+      CommanderInputs in;
+      in.wall_time_s = 100.0 + 0.5 * t;  // twice as fast as real time
+      in.motion = &m;
+      core.Step(in, &out);
+      if (out.send) {
+        EXPECT_GT(out.command.sequence, last_sequence);
+        last_sequence = out.command.sequence;
+        ++sends;
+        if (out.command.leap_trigger) ++leap_triggers;
+      }
+      if (out.progress_due) ++progress_lines;
+      // Integrate the commanded motion (what a perfect robot would do).
+      m.position_W += m.velocity_W * kTick;
+      m.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(m.omega_W.z() * kTick, Eigen::Vector3d::UnitZ())) * m.orientation;
+    }
+  }
+  CommanderCore core;
+  CommanderOutputs out;
+  uint64_t last_sequence = 0;
+  int sends = 0, leap_triggers = 0, progress_lines = 0;
+};
+
+TEST(CommanderCore, PerfectTrackingSucceeds) {
+  ScenarioRun run(kWalk);
+  run.Play(37.0, [](double, MotionSample*) {});
+  ASSERT_TRUE(run.core.finished());
+  const RunSummary& r = run.core.summary();
+  EXPECT_TRUE(r.completed);
+  EXPECT_TRUE(r.success) << SummaryToJson(r, "").dump(2);
+  // Commanded over the measured phase: 1 s ramp (0.25 m) + 3 s at 0.5 m/s = 1.75 m.
+  EXPECT_NEAR(r.commanded_distance_m, 1.75, 0.01);
+  EXPECT_NEAR(r.distance_m, 1.75, 0.01);
+  EXPECT_LT(r.mean_lateral_drift_m, 1e-9);
+  EXPECT_LT(r.rms_velocity_error_m_s, 1e-9);
+  EXPECT_NEAR(r.simulated_s, 6.0, 0.01);
+  EXPECT_NEAR(r.real_time_factor, 2.0, 0.01);
+  EXPECT_EQ(r.falls, 0);
+  // Re-sent every 0.5 s, plus phase changes and the ramp at <= 50 Hz: far fewer than ticks.
+  EXPECT_GT(run.sends, 12);
+  EXPECT_LT(run.sends, 100);
+  EXPECT_GT(run.progress_lines, 2);
+}
+
+TEST(CommanderCore, DriftAndShortfallFail) {
+  ScenarioRun run(kWalk);
+  // The robot walks at 70 % of the command and drifts sideways at 0.1 m/s.
+  run.Play(0.0, [](double, MotionSample* m) {
+    m->velocity_W = 0.7 * m->velocity_W + Eigen::Vector3d(0, m->velocity_W.x() > 0 ? 0.1 : 0.0, 0);
+  });
+  const RunSummary& r = run.core.summary();
+  EXPECT_TRUE(r.completed);
+  EXPECT_FALSE(r.success);
+  EXPECT_NEAR(r.distance_m, std::hypot(0.7 * 1.75, 0.1 * 3.5), 0.02);
+  EXPECT_GT(r.mean_lateral_drift_m, 0.1);
+  int failed = 0;
+  for (const CriterionResult& c : r.criteria) failed += c.passed ? 0 : 1;
+  EXPECT_EQ(failed, 1);  // distance fails; the mean drift (~0.16 m) stays under 0.2 m
+}
+
+TEST(CommanderCore, FallEndsTheRun) {
+  ScenarioRun run(kWalk);
+  run.Play(0.0, [](double t, MotionSample* m) {
+    if (t > 2.0) m->position_W.z() = 0.05;
+  });
+  const RunSummary& r = run.core.summary();
+  EXPECT_FALSE(r.completed);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.end_reason, "fall");
+  EXPECT_EQ(r.falls, 1);
+  EXPECT_NEAR(r.first_fall_time_s, 2.0, 0.01);
+}
+
+TEST(CommanderCore, HeadingChangeOfATurn) {
+  ScenarioRun run(R"(
+name: turn
+phases:
+  - {name: up, mode: balance, duration_s: 0.5}
+  - {name: turn, mode: locomotion, gait: trot, duration_s: 5.0, yaw_rate_rad_s: 1.0, measure: true}
+success: {heading_tolerance_fraction: 0.15}
+)");
+  run.Play(0.0, [](double, MotionSample*) {});
+  const RunSummary& r = run.core.summary();
+  EXPECT_NEAR(r.commanded_heading_change_rad, 5.0, 0.01);
+  EXPECT_NEAR(r.heading_change_rad, 5.0, 0.01);  // unwrapped past pi
+  EXPECT_TRUE(r.success);
+}
+
+TEST(CommanderCore, LeapTriggeredOnce) {
+  ScenarioRun run(R"(
+name: leap
+phases:
+  - {name: up, mode: balance, duration_s: 0.5}
+  - {name: leap, mode: leap, duration_s: 2.0,
+     leap: {position_m: [0.5, 0, 0.3], quaternion_wxyz: [1, 0, 0, 0], t_liftoff_s: 0.2, t_land_s: 0.6}}
+)");
+  run.Play(0.0, [](double, MotionSample*) {});
+  EXPECT_EQ(run.leap_triggers, 1);
+  EXPECT_TRUE(run.core.summary().success);
+}
+
+TEST(CommanderCore, StallEndsTheRun) {
+  CommanderCore core(Load(kWalk), CommanderSettings{});
+  CommanderOutputs out;
+  MotionSample m;
+  m.position_W.z() = 0.3;
+  CommanderInputs in;
+  in.motion = &m;
+  in.wall_time_s = 1.0;
+  core.Step(in, &out);
+  EXPECT_TRUE(out.send);
+  in.motion = nullptr;
+  in.wall_time_s = 5.0;
+  core.Step(in, &out);
+  EXPECT_FALSE(core.finished());
+  in.wall_time_s = 12.0;
+  core.Step(in, &out);
+  EXPECT_TRUE(core.finished());
+  EXPECT_FALSE(core.summary().success);
+}
+
+TEST(RunMetrics, DiagnosticsAndPlansInSummary) {
+  const Scenario s = Load(kWalk);
+  RunMetrics metrics(s);
+  for (int i = 1; i <= 100; ++i) metrics.AddPlanStats({0, static_cast<double>(i), 3, i == 50});
+  DiagnosticsSample d;
+  d.service = "wbc";
+  d.state = Lifecycle::kActive;
+  d.loop_time_mean_us = 100;
+  d.loop_time_max_us = 300;
+  metrics.AddDiagnostics(d);
+  d.state = Lifecycle::kDegraded;
+  d.loop_time_mean_us = 200;
+  d.counters[1] = 2;  // two safety trips
+  metrics.AddDiagnostics(d);
+  const RunSummary r = metrics.Summarize(1.0, true, "done");
+  EXPECT_EQ(r.planner, "tv_mpc");
+  EXPECT_EQ(r.mpc_solve_time_us.count, 100u);
+  EXPECT_DOUBLE_EQ(r.mpc_solve_time_us.p50, 50);
+  EXPECT_DOUBLE_EQ(r.mpc_solve_time_us.p99, 99);
+  EXPECT_DOUBLE_EQ(r.mpc_solve_time_us.max, 100);
+  EXPECT_EQ(r.mpc_degraded_plans, 1u);
+  EXPECT_DOUBLE_EQ(r.services.at("wbc").loop_time_mean_us, 150);
+  EXPECT_EQ(r.safety_events, 2);
+  EXPECT_EQ(r.services.at("wbc").degraded_events, 1);
+  const auto json = SummaryToJson(r, "x.yaml");
+  EXPECT_EQ(json["wbc"]["loop_time_max_us"], 300.0);
+  EXPECT_EQ(json["mpc"]["solve_time_us"]["count"], 100);
+}
+
+TEST(Messages, HighCmdCarriesTheCommand) {
+  HighCommand c;
+  c.sequence = 7;
+  c.mode = Mode::kLocomotion;
+  c.gait = Gait::kBound;
+  c.velocity_body_m_s = {0.4, -0.1, 0};
+  c.yaw_rate_rad_s = 0.3;
+  c.leap_trigger = true;
+  msg::HighCmd m{};
+  ToMsg(c, 99, &m);
+  EXPECT_EQ(m.sequence, 7u);
+  EXPECT_EQ(m.mode, msg::ToU8(msg::Mode::kLocomotion));
+  EXPECT_EQ(m.gait, msg::ToU8(msg::Gait::kBound));
+  EXPECT_DOUBLE_EQ(m.velocity_body[1], -0.1);
+  EXPECT_DOUBLE_EQ(m.yaw_rate, 0.3);
+  EXPECT_EQ(m.leap.trigger, 1);
+  EXPECT_DOUBLE_EQ(m.leap.quaternion[0], 1.0);
+}
+
+TEST(Teleop, KeysDriveTheModes) {
+  TeleopSettings s;
+  HighCommand c;
+  EXPECT_EQ(ApplyKey('w', s, &c), InputResult::kIgnored);  // lying: no walking
+  EXPECT_EQ(ApplyKey(' ', s, &c), InputResult::kChanged);
+  EXPECT_EQ(c.mode, Mode::kStandUp);
+  ApplyKey(' ', s, &c);
+  EXPECT_EQ(c.mode, Mode::kBalance);
+  ApplyKey('w', s, &c);
+  EXPECT_EQ(c.mode, Mode::kLocomotion);
+  EXPECT_EQ(c.gait, Gait::kTrot);
+  for (int i = 0; i < 50; ++i) ApplyKey('w', s, &c);
+  EXPECT_DOUBLE_EQ(c.velocity_body_m_s.x(), s.max_speed_m_s);
+  ApplyKey('q', s, &c);
+  EXPECT_DOUBLE_EQ(c.yaw_rate_rad_s, s.yaw_step_rad_s);
+  ApplyKey('3', s, &c);
+  EXPECT_EQ(c.gait, Gait::kPronk);
+  ApplyKey(' ', s, &c);
+  EXPECT_EQ(c.mode, Mode::kBalance);
+  EXPECT_EQ(c.velocity_body_m_s.norm(), 0.0);
+  ApplyKey('x', s, &c);
+  EXPECT_EQ(c.mode, Mode::kDamping);
+  EXPECT_EQ(ApplyKey('z', s, &c), InputResult::kQuit);
+}
+
+TEST(Teleop, JoystickAxesScaleWithDeadzone) {
+  TeleopSettings s;
+  HighCommand c;
+  c.mode = Mode::kBalance;
+  EXPECT_EQ(ApplyJoystick({0x02, 1, 2000}, s, &c), InputResult::kIgnored);  // inside the dead zone
+  EXPECT_EQ(ApplyJoystick({0x02, 1, -32767}, s, &c), InputResult::kChanged);  // full forward
+  EXPECT_NEAR(c.velocity_body_m_s.x(), s.max_speed_m_s, 1e-9);
+  EXPECT_EQ(c.mode, Mode::kLocomotion);
+  ApplyJoystick({0x02, 3, 32767}, s, &c);  // right stick right: turn right
+  EXPECT_NEAR(c.yaw_rate_rad_s, -s.max_yaw_rate_rad_s, 1e-9);
+  EXPECT_EQ(ApplyJoystick({0x81, 1, 1}, s, &c), InputResult::kIgnored);  // init event, not a press
+  ApplyJoystick({0x01, 1, 1}, s, &c);  // button 1: damping
+  EXPECT_EQ(c.mode, Mode::kDamping);
+}
+
+}  // namespace
+}  // namespace tvmpc::commander
