@@ -74,12 +74,18 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
   int64_t plan_wait_timeouts = 0;
   const auto body_timeout_ns = static_cast<int64_t>(cfg.safety.body_state_timeout_s * 1e9);
   int64_t last_body_ns = service::MonotonicNs();
+  bool answered_any = false;
+  uint64_t last_answered_tick = 0;
 
   while (!shutdown.requested()) {
     heartbeat.Update();
     if (state_reader.TakeLatest(&state_msg)) have_low_state = true;
     const bool got_body = body_reader.WaitForData(20'000'000) && body_reader.TakeLatest(&body_msg);
     const int64_t start_ns = service::MonotonicNs();
+    if (got_body && answered_any && body_msg.tick == last_answered_tick) {
+      low_cmd_writer.Write(low_cmd);  // the same tick again (a re-sent estimate): answer it once more
+      continue;
+    }
     if (got_body) {
       last_body_ns = start_ns;
       in.has_body_state = true;
@@ -107,7 +113,9 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
     in.new_plan = nullptr;
     bool plan_taken = plan_reader.TakeLatest(&plan_msg);
     const auto period = static_cast<uint64_t>(cfg.planner.mpc_period_ticks);
-    if (lockstep && cfg.planner.expected && in.tick % period == 0 && !(plan_taken && plan_msg.tick >= in.tick)) {
+    // No waiting once damped (latched: plans cannot change the output until a passive request).
+    if (lockstep && cfg.planner.expected && in.tick % period == 0 && core.mode() != ControlMode::kDamping &&
+        !(plan_taken && plan_msg.tick >= in.tick)) {
       const int64_t deadline = service::MonotonicNs() + static_cast<int64_t>(cfg.planner.wait_timeout_s * 1e9);
       while (!(plan_taken && plan_msg.tick >= in.tick) && service::MonotonicNs() < deadline && !shutdown.requested()) {
         heartbeat.Update();
@@ -126,6 +134,8 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
     core.Step(in, &out);
     ToMsg(out, static_cast<uint64_t>(service::WallNs()), &low_cmd);
     low_cmd_writer.Write(low_cmd);
+    answered_any = true;
+    last_answered_tick = out.tick;
 
     if (out.safety_trip != SafetyCause::kNone) {
       const std::string text = std::string("safety: ") + SafetyCauseName(out.safety_trip) + ": damping";

@@ -14,3 +14,9 @@ if(TARGET wbc_process_tests)
   add_dependencies(wbc_process_tests tvmpc_wbc_service tvmpc_sim_bridge tvmpc_state_estimator)
 endif()
 tvmpc_test(wbc_msgs_tests SOURCES msg_translation_test.cpp DEPS tvmpc_wbc_msgs LABELS unit TIMEOUT 60)
+tvmpc_test(wbc_planner_loss_tests
+  SOURCES wbc_planner_loss_test.cpp
+  DEPS tvmpc_dds tvmpc_test_support LABELS integration TIMEOUT 150)
+if(TARGET wbc_planner_loss_tests)
+  add_dependencies(wbc_planner_loss_tests tvmpc_wbc_service tvmpc_sim_bridge tvmpc_state_estimator)
+endif()
