@@ -1,0 +1,27 @@
+# Paper motion (1): trot up, across and down a 25 deg slope (configs/terrain/slope25.yaml, mu 0.6) with the body
+# aligned to the plane (heuristic 31) and friction pyramids rotated into the plane (planner and WBC).
+# Run: deploy/launch paper_slope25 --lockstep --summary out.json
+name: paper_slope25
+description: stand up on a 25 deg slope, trot up, across and down it at 0.3 m/s, body aligned to the plane
+terrain:
+  kind: slope
+  planes:
+    - {point_m: [0.0, 0.0, 0.0], normal: [-0.42262, 0.0, 0.90631], mu: 0.6}
+  leg_plane_index: [0, 0, 0, 0]
+fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
+phases:
+  - {name: stand_up, mode: stand_up, duration_s: 2.5, terrain_mode: known_plane}
+  - {name: balance, mode: balance, duration_s: 1.0, body_height_m: 0.29, terrain_mode: known_plane}
+  - {name: trot_in_place, mode: locomotion, gait: trot, duration_s: 1.0, body_height_m: 0.29,
+     terrain_mode: known_plane}
+  - {name: up, mode: locomotion, gait: trot, duration_s: 3.0, ramp_s: 0.5, velocity_body_m_s: [0.3, 0.0, 0.0],
+     body_height_m: 0.29, terrain_mode: known_plane, measure: true}
+  - {name: across, mode: locomotion, gait: trot, duration_s: 3.0, ramp_s: 0.5, velocity_body_m_s: [0.0, 0.3, 0.0],
+     body_height_m: 0.29, terrain_mode: known_plane, measure: true}
+  - {name: down, mode: locomotion, gait: trot, duration_s: 3.0, ramp_s: 0.5, velocity_body_m_s: [-0.3, 0.0, 0.0],
+     body_height_m: 0.29, terrain_mode: known_plane, measure: true}
+  - {name: stop, mode: locomotion, gait: trot, duration_s: 1.0, ramp_s: 0.5, body_height_m: 0.29,
+     terrain_mode: known_plane}
+success:
+  no_fall: true
+  distance_tolerance_fraction: 0.3

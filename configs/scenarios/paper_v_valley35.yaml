@@ -1,0 +1,24 @@
+# Paper motion (2): trot along a V valley with 35 deg sides and mu 0.5 (configs/terrain/v_valley35.yaml): no foot
+# can push vertically. Body level (heuristic 30), per-foot plane pyramids (eq. 32): right legs on the right wall.
+# Run: deploy/launch paper_v_valley35 --lockstep --summary out.json
+name: paper_v_valley35
+description: stand up in a 35 deg V valley (mu 0.5) and trot along it at 0.3 m/s, body level
+terrain:
+  kind: v
+  planes:
+    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.5}   # left wall (y > 0)
+    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.5}    # right wall (y < 0)
+  leg_plane_index: [1, 0, 1, 0]   # FR, FL, HR, HL
+fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
+phases:
+  - {name: stand_up, mode: stand_up, duration_s: 2.5, terrain_mode: v_valley}
+  - {name: balance, mode: balance, duration_s: 1.0, body_height_m: 0.29, terrain_mode: v_valley}
+  - {name: trot_in_place, mode: locomotion, gait: trot, duration_s: 1.0, body_height_m: 0.29, terrain_mode: v_valley}
+  - {name: along, mode: locomotion, gait: trot, duration_s: 5.0, ramp_s: 0.5, velocity_body_m_s: [0.3, 0.0, 0.0],
+     body_height_m: 0.29, terrain_mode: v_valley, measure: true}
+  - {name: stop, mode: locomotion, gait: trot, duration_s: 1.0, ramp_s: 0.5, body_height_m: 0.29,
+     terrain_mode: v_valley}
+success:
+  no_fall: true
+  distance_tolerance_fraction: 0.3
+  max_mean_lateral_drift_m: 0.1

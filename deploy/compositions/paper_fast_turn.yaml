@@ -1,0 +1,47 @@
+# Paper motion (docs/results.md): trot turning in place at 3 rad/s, then a fast roll oscillation in stance.
+# Simulator on configs/terrain/flat.yaml + estimator + TV-MPC planner + WBC + commander playing
+# configs/scenarios/paper_fast_turn.yaml [+ recorder]. Same stack as sim_trot.yaml otherwise.
+#   deploy/launch paper_fast_turn --lockstep --summary out/paper_fast_turn.json
+name: paper_fast_turn
+description: trot turning in place at 3 rad/s, then a fast roll oscillation in stance
+robot: mc
+dds_profile: configs/dds/loopback.xml
+domain: auto
+time_mode: realtime
+stop_grace_s: 5
+heartbeat_timeout_s: 30
+processes:
+  - name: sim_bridge
+    executable: sim_bridge/tvmpc_sim_bridge
+    config: configs/sim_bridge.yaml
+    args: [--terrain, "{repo}/configs/terrain/flat.yaml"]
+    lockstep_args: [--lockstep]
+  - name: state_estimator
+    executable: services/state_estimator/tvmpc_state_estimator
+    config: configs/state_estimator.yaml
+    lockstep_args: [--lockstep]
+    after: sim_bridge
+  - name: mpc_planner
+    executable: services/mpc_planner/tvmpc_mpc_planner
+    config: configs/mpc_planner.yaml
+    lockstep_args: [--lockstep]
+    after: state_estimator
+  - name: wbc
+    executable: services/wbc/tvmpc_wbc_service
+    config: configs/wbc_with_planner.yaml
+    lockstep_args: [--lockstep]
+    after: [state_estimator, mpc_planner]
+  - name: recorder
+    executable: services/recorder/tvmpc_recorder
+    record_arg: --output
+    after: sim_bridge
+    required: false
+  - name: commander
+    executable: services/commander/tvmpc_commander
+    config: configs/commander.yaml
+    args: [--scenario, "{repo}/configs/scenarios/paper_fast_turn.yaml"]
+    lockstep_args: [--lockstep]
+    after: [wbc, mpc_planner, state_estimator, sim_bridge]
+    scenario_arg: --scenario
+    summary_arg: --summary
+    terminal: true
