@@ -11,13 +11,13 @@
 #include <thread>
 
 #include "common/dds/dds.hpp"
+#include "common/dds/domain_id.hpp"
+#include "services/wbc/tests/process_stack.hpp"
 #include "tests/support/child_process.hpp"
 
 namespace tvmpc::wbc_service {
 namespace {
 
-const std::string kSource = TVMPC_SOURCE_DIR;
-using tvmpc::testing::ChildProcess;
 using tvmpc::testing::ReadTextFile;
 
 msg::MpcPlan ConstantPlan(const msg::BodyState& b) {
@@ -41,22 +41,10 @@ msg::MpcPlan ConstantPlan(const msg::BodyState& b) {
 }
 
 TEST(WbcPlannerLoss, WaitsForPlansThenDampsAfterGraceWhenPlannerDies) {
-  const unsigned domain = tvmpc::testing::TestDomainId(91);
-  setenv("CYCLONEDDS_URI", ("file://" + kSource + "/configs/dds/loopback.xml").c_str(), 1);
-  const std::string dom = std::to_string(domain);
-  const std::string log_dir = ::testing::TempDir();
-  const std::string wbc_log = log_dir + "/wbc_planner_loss_wbc.log";
-  std::remove(wbc_log.c_str());
-  ChildProcess sim({tvmpc::testing::BuiltExecutable("sim_bridge/tvmpc_sim_bridge"), "--config",
-                    kSource + "/configs/sim_bridge.yaml", "--lockstep", "--initial", "folded", "--domain", dom},
-                   log_dir + "/wbc_planner_loss_sim.log");
-  ChildProcess estimator({tvmpc::testing::BuiltExecutable("services/state_estimator/tvmpc_state_estimator"),
-                          "--config", kSource + "/configs/state_estimator.yaml", "--lockstep", "--domain", dom},
-                         log_dir + "/wbc_planner_loss_estimator.log");
-  ChildProcess wbc({tvmpc::testing::BuiltExecutable("services/wbc/tvmpc_wbc_service"), "--config",
-                    kSource + "/configs/wbc_with_planner.yaml", "--lockstep", "--domain", dom},
-                   wbc_log);
-  auto logs = [&] { return "--- wbc\n" + ReadTextFile(wbc_log) + "--- sim\n" + ReadTextFile(sim.log_path()); };
+  const unsigned domain = dds::UniqueDomainId("wbc_planner_loss_tests");
+  testing::ProcessStack stack(domain, "configs/wbc_with_planner.yaml", "wbc_planner_loss");
+  const std::string wbc_log = stack.wbc.log_path();
+  auto logs = [&] { return stack.Logs(); };
 
   dds::Participant participant(domain);
   namespace t = msg::topic;

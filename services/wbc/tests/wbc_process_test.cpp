@@ -12,33 +12,19 @@
 #include <Eigen/Geometry>
 
 #include "common/dds/dds.hpp"
+#include "common/dds/domain_id.hpp"
+#include "services/wbc/tests/process_stack.hpp"
 #include "tests/support/child_process.hpp"
 
 namespace tvmpc::wbc_service {
 namespace {
 
-const std::string kSource = TVMPC_SOURCE_DIR;
-using tvmpc::testing::ChildProcess;
 using tvmpc::testing::ReadTextFile;
 
 TEST(WbcProcess, StandsUpBalancesAndRecoversFromPush) {
-  const unsigned domain = tvmpc::testing::TestDomainId(57);
-  setenv("CYCLONEDDS_URI", ("file://" + kSource + "/configs/dds/loopback.xml").c_str(), 1);
-  const std::string dom = std::to_string(domain);
-  const std::string log_dir = ::testing::TempDir();
-  ChildProcess sim({tvmpc::testing::BuiltExecutable("sim_bridge/tvmpc_sim_bridge"), "--config",
-                    kSource + "/configs/sim_bridge.yaml", "--lockstep", "--initial", "folded", "--domain", dom},
-                   log_dir + "/wbc_process_test_sim.log");
-  ChildProcess estimator({tvmpc::testing::BuiltExecutable("services/state_estimator/tvmpc_state_estimator"),
-                          "--config", kSource + "/configs/state_estimator.yaml", "--lockstep", "--domain", dom},
-                         log_dir + "/wbc_process_test_estimator.log");
-  ChildProcess wbc({tvmpc::testing::BuiltExecutable("services/wbc/tvmpc_wbc_service"), "--config",
-                    kSource + "/configs/wbc.yaml", "--lockstep", "--domain", dom},
-                   log_dir + "/wbc_process_test_wbc.log");
-  auto logs = [&] {
-    return "--- sim\n" + ReadTextFile(sim.log_path()) + "--- estimator\n" + ReadTextFile(estimator.log_path()) +
-           "--- wbc\n" + ReadTextFile(wbc.log_path());
-  };
+  const unsigned domain = dds::UniqueDomainId("wbc_process_tests");
+  testing::ProcessStack stack(domain, "configs/wbc.yaml", "wbc_process_test");
+  auto logs = [&] { return stack.Logs(); };
 
   dds::Participant participant(domain);
   dds::Topic<msg::HighCmd> cmd_topic(participant, msg::TopicName("mc", msg::topic::kHighCmd));
@@ -125,7 +111,7 @@ TEST(WbcProcess, StandsUpBalancesAndRecoversFromPush) {
   EXPECT_LT(worst_tilt_deg, 1.0) << logs();
   EXPECT_TRUE(msg::VerifyChecksum(low_cmd));
   EXPECT_EQ(low_cmd.motors[0].mode, 1) << "balance commands PD + feed-forward";
-  EXPECT_EQ(ReadTextFile(wbc.log_path()).find("safety: "), std::string::npos) << logs();
+  EXPECT_EQ(ReadTextFile(stack.wbc.log_path()).find("safety: "), std::string::npos) << logs();
 }
 
 }  // namespace
