@@ -12,9 +12,13 @@ void CommanderCore::Step(const CommanderInputs& in, CommanderOutputs* out) {
   out->phase_changed = false;
   out->progress_due = false;
   out->finished = false;
-  if (finished_) return;
   if (in.plan != nullptr) metrics_.AddPlanStats(*in.plan);
   if (in.diagnostics != nullptr) metrics_.AddDiagnostics(*in.diagnostics);
+  if (finished_) {
+    // Heartbeats that arrive after the end (e.g. the WBC's safety trip counter) still count.
+    if (in.plan != nullptr || in.diagnostics != nullptr) Summarize();
+    return;
+  }
 
   if (in.motion != nullptr) {
     if (!started_) {
@@ -82,7 +86,12 @@ void CommanderCore::Abort(double wall_time_s, const std::string& reason) {
 
 void CommanderCore::Finish(double wall_time_s, bool completed, const std::string& reason) {
   finished_ = true;
-  summary_ = metrics_.Summarize(started_ ? wall_time_s - t0_wall_s_ : 0.0, completed, reason);
+  finish_wall_s_ = started_ ? wall_time_s - t0_wall_s_ : 0.0;
+  completed_ = completed;
+  end_reason_ = reason;
+  Summarize();
 }
+
+void CommanderCore::Summarize() { summary_ = metrics_.Summarize(finish_wall_s_, completed_, end_reason_); }
 
 }  // namespace tvmpc::commander

@@ -7,7 +7,8 @@
 // the RunSummary with the verdict. No DDS types (commander_messages.hpp translates).
 //
 // No motion sample yet: nothing is sent and the scenario does not start. Samples stop arriving
-// for stall_timeout_s of wall time after the start: the run ends, not completed.
+// for stall_timeout_s of wall time after the start: the run ends, not completed. After the end,
+// plan statistics and heartbeats still update the summary (late heartbeats carry counters).
 #include <string>
 
 #include "services/commander/run_metrics.hpp"
@@ -46,7 +47,7 @@ struct CommanderOutputs {
   bool phase_changed = false;
   bool progress_due = false;
   Progress progress;
-  bool finished = false;  // set once, on the step that ended the scenario; summary() is final
+  bool finished = false;  // set once, on the step that ended the scenario
 };
 
 class CommanderCore {
@@ -66,6 +67,7 @@ class CommanderCore {
 
  private:
   void Finish(double wall_time_s, bool completed, const std::string& reason);
+  void Summarize();
 
   Scenario scenario_;
   CommanderSettings settings_;
@@ -80,6 +82,9 @@ class CommanderCore {
   double last_send_t_s_ = 0.0;
   HighCommand last_sent_;
   uint64_t sequence_ = 0;
+  double finish_wall_s_ = 0.0;
+  bool completed_ = false;
+  std::string end_reason_;
   RunSummary summary_;
 };
 

@@ -28,6 +28,7 @@ namespace {
 
 constexpr int64_t kWaitNs = 50'000'000;  // wake at least every 50 ms (heartbeat, stall check)
 constexpr size_t kBatch = 256;
+constexpr double kLateHeartbeatS = 0.7;  // after the end: collect heartbeats for this long [s]
 
 struct Flags {
   std::string scenario_path;
@@ -173,6 +174,19 @@ int RunScenario(const service::Options& options, const CommanderConfig& cfg, con
     heartbeat.Update();
   }
   if (!core.finished()) core.Abort(WallS(), "stopped by signal " + std::to_string(shutdown.signal_number()));
+  // The services' heartbeats (2 Hz) still in flight, e.g. the WBC's safety-trip counter.
+  for (const double until = WallS() + kLateHeartbeatS; !shutdown.requested() && WallS() < until;) {
+    shutdown.SleepFor(0.05);
+    CommanderInputs in;
+    in.wall_time_s = WallS();
+    while (diag_reader.TakeAll(&diag, 1) == 1) {
+      const DiagnosticsSample d = FromDiagnostics(diag);
+      in.diagnostics = &d;
+      core.Step(in, &out);
+    }
+    while (plan_reader.TakeAll(&plan, 1) == 1) {}  // plans after the end are not part of the run
+    heartbeat.Update();
+  }
 
   const RunSummary& summary = core.summary();
   const nlohmann::ordered_json json = SummaryToJson(summary, flags.scenario_path);

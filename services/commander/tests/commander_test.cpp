@@ -178,6 +178,18 @@ TEST(CommanderCore, FallEndsTheRun) {
   EXPECT_EQ(r.end_reason, "fall");
   EXPECT_EQ(r.falls, 1);
   EXPECT_NEAR(r.first_fall_time_s, 2.0, 0.01);
+  // The WBC's heartbeat with its safety trip arrives after the end: it still counts.
+  EXPECT_EQ(r.safety_events, 0);
+  DiagnosticsSample d;
+  d.service = "wbc";
+  d.state = Lifecycle::kDegraded;
+  d.counters[1] = 1;
+  CommanderInputs in;
+  in.wall_time_s = 1000.0;
+  in.diagnostics = &d;
+  run.core.Step(in, &run.out);
+  EXPECT_EQ(run.core.summary().safety_events, 1);
+  EXPECT_EQ(run.core.summary().end_reason, "fall");
 }
 
 TEST(CommanderCore, HeadingChangeOfATurn) {

@@ -1,0 +1,31 @@
+# End-to-end tests (label integration): the whole stack in lockstep through deploy/launch, one DDS
+# domain per test (tests/harness), asserted on the commander's run summary. One CTest entry per
+# test class of test_e2e.py; they share the machine's cores, so they run one at a time
+# (RESOURCE_LOCK) and take ~30-60 s each. test_configs.py (unit) checks the e2e configs.
+function(tvmpc_e2e_test name selector timeout)
+  add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_e2e.py ${selector})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS integration RESOURCE_LOCK tvmpc_e2e
+    ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+if(TVMPC_BUILD_TESTS)
+  add_test(NAME e2e_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_configs.py)
+  set_tests_properties(e2e_configs PROPERTIES TIMEOUT 60 LABELS unit
+    ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(_e2e_targets tvmpc_sim_bridge tvmpc_state_estimator tvmpc_mpc_planner tvmpc_wbc_service tvmpc_commander
+                   tvmpc_probe)
+  set(_e2e_ready TRUE)
+  foreach(t ${_e2e_targets})
+    if(NOT TARGET ${t})
+      set(_e2e_ready FALSE)
+    endif()
+  endforeach()
+  if(_e2e_ready)
+    tvmpc_e2e_test(e2e_stand Stand 180)
+    tvmpc_e2e_test(e2e_trot Trot 240)
+    tvmpc_e2e_test(e2e_trot_convex TrotConvex 240)
+    tvmpc_e2e_test(e2e_turn Turn 240)
+    tvmpc_e2e_test(e2e_bound Bound 180)
+    tvmpc_e2e_test(e2e_pronk Pronk 180)
+  endif()
+endif()

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""End-to-end runs of the whole stack (simulator, estimator, planner, WBC, commander) in
+lockstep, each on its own DDS domain. The thresholds are the project's acceptance figures and are
+asserted here on the commander's summary (the scenario files carry the same criteria, so the
+summary's own verdict must agree). Select one class per CTest entry: test_e2e.py Stand, ..."""
+
+import math
+import unittest
+
+from e2e_support import run_scenario
+
+
+class E2eCase(unittest.TestCase):
+    def assert_ran(self, s):
+        self.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
+        self.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
+        self.assertGreater(s["measured_samples"], 100)
+
+
+class Stand(E2eCase):
+    def test_stand_up_and_balance_5s(self):
+        s = run_scenario(self, "sim_stand", "stand_balance")
+        self.assert_ran(s)
+        self.assertAlmostEqual(s["mean_trunk_height_m"], 0.29, delta=0.03)
+        self.assertGreater(s["min_trunk_height_m"], 0.25)
+        self.assertLess(s["max_tilt_rad"], 0.05)
+        self.assertLess(s["rms_orientation_error_rad"], 0.03)
+        self.assertTrue(s["success"])
+        self.assertEqual(s["launcher_exit_code"], 0)
+
+
+class Trot(E2eCase):
+    composition = "sim_trot"
+    planner = "tv_mpc"  # from MpcPlan_.planner_kind: the planner that really ran
+
+    def test_trot_forward_05_m_s_10s(self):
+        s = run_scenario(self, self.composition, "trot_forward")
+        self.assertEqual(s["planner"], self.planner)
+        self.assert_ran(s)
+        commanded = s["commanded_distance_m"]
+        self.assertGreater(commanded, 4.5)  # 10 s at 0.5 m/s with a 0.5 s ramp
+        self.assertLess(abs(s["distance_m"] - commanded) / commanded, 0.15,
+                        f"walked {s['distance_m']:.2f} m of {commanded:.2f} m")
+        self.assertLess(s["mean_lateral_drift_m"], 0.2)
+        self.assertTrue(s["success"])
+
+
+class TrotConvex(Trot):
+    """The same trot with the convex-MPC baseline planner."""
+    composition = "sim_trot_convex"
+
+    planner = "convex_mpc"
+
+
+class Turn(E2eCase):
+    def test_trot_yaw_rate_1_rad_s(self):
+        s = run_scenario(self, "sim_trot", "trot_turn")
+        self.assert_ran(s)
+        commanded = s["commanded_heading_change_rad"]
+        self.assertGreater(commanded, 5.0)
+        self.assertLess(abs(s["heading_change_rad"] - commanded) / commanded, 0.15,
+                        f"turned {s['heading_change_rad']:.2f} rad of {commanded:.2f} rad "
+                        f"({math.degrees(s['heading_change_rad']):.0f} deg)")
+        self.assertTrue(s["success"])
+
+
+class Bound(E2eCase):
+    def test_bound_in_place_5s(self):
+        s = run_scenario(self, "sim_trot", "bound_in_place")
+        self.assert_ran(s)
+        self.assertGreater(s["min_trunk_height_m"], 0.15)
+        self.assertTrue(s["success"])
+
+
+class Pronk(E2eCase):
+    def test_pronk_in_place_5s(self):
+        s = run_scenario(self, "sim_trot", "pronk_in_place")
+        self.assert_ran(s)
+        self.assertGreater(s["min_trunk_height_m"], 0.15)
+        self.assertTrue(s["success"])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
