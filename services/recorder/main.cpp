@@ -1,6 +1,7 @@
 // tvmpc_recorder: records every tvmpc topic of rt/<robot>/ into a JSON-lines log
 // (services/recorder/log_format.hpp: header line, then {"t", "topic", "data"} per sample), or with
-// --replay republishes a log with its original timing (scaled by --rate). Wiring only.
+// --replay republishes a log with its original timing (scaled by --rate), after waiting up to
+// 2 s for every replayed topic to have a subscriber. Wiring only.
 //
 // Readers: best-effort deep queues for the periodic topics (they match the writers of either time
 // mode and never hold a lockstep run back; if the recorder cannot keep up, samples are dropped and
@@ -30,6 +31,7 @@ namespace {
 
 constexpr int64_t kWaitNs = 50'000'000;
 constexpr int64_t kFlushNs = 500'000'000;
+constexpr int64_t kReplayDiscoveryNs = 2'000'000'000;
 
 struct Flags {
   std::string output;
@@ -86,6 +88,7 @@ class Publisher {
  public:
   virtual ~Publisher() = default;
   virtual bool Publish(const nlohmann::ordered_json& data) = 0;
+  virtual int32_t matched_readers() const = 0;
 };
 
 template <typename T>
@@ -98,6 +101,7 @@ class TypedPublisher final : public Publisher {
     msg::FromJson(data, &sample_);
     return writer_.Write(sample_);
   }
+  int32_t matched_readers() const override { return writer_.matched_readers(); }
 
  private:
   dds::Topic<T> topic_;
@@ -198,6 +202,18 @@ int Replay(const service::Options& options, const Flags& flags) {
         })) {
       throw std::runtime_error(flags.replay + ": header names unknown topic '" + suffix + "'");
     }
+  }
+  // Give subscribers that start together with the replay time to be discovered (up to 2 s).
+  const int64_t discovery_deadline = service::MonotonicNs() + kReplayDiscoveryNs;
+  auto all_matched = [&] {
+    for (const auto& [suffix, p] : publishers) {
+      if (p->matched_readers() == 0) return false;
+    }
+    return true;
+  };
+  while (!all_matched() && service::MonotonicNs() < discovery_deadline && !shutdown.requested()) {
+    heartbeat.Update();
+    shutdown.SleepFor(0.05);
   }
   log.Info("replaying", {{"log", flags.replay}, {"rate", flags.rate}, {"robot", options.robot}});
   const int64_t start_ns = service::MonotonicNs();

@@ -12,6 +12,11 @@ if(TVMPC_BUILD_TESTS)
   add_test(NAME e2e_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_configs.py)
   set_tests_properties(e2e_configs PROPERTIES TIMEOUT 60 LABELS unit
     ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(TARGET tvmpc_recorder AND TARGET tvmpc_probe)
+    add_test(NAME recorder_process COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorder.py)
+    set_tests_properties(recorder_process PROPERTIES TIMEOUT 120 LABELS integration
+      ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
   set(_e2e_targets tvmpc_sim_bridge tvmpc_state_estimator tvmpc_mpc_planner tvmpc_wbc_service tvmpc_commander
                    tvmpc_probe)
   set(_e2e_ready TRUE)
