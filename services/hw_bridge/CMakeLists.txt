@@ -46,17 +46,17 @@ tvmpc_warnings(tvmpc_hw_bridge)
 
 # Multi-process tests: the real tvmpc_hw_bridge on emulated devices (and tvmpc_sim_bridge for the swap).
 if(TVMPC_BUILD_TESTS)
-  tvmpc_library(tvmpc_hw_process_helpers SOURCES tests/process_helpers.cpp)
-  target_compile_definitions(tvmpc_hw_process_helpers PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tvmpc_library(tvmpc_hw_emulated_config SOURCES tests/emulated_config.cpp DEPS tvmpc_test_support)
+  target_compile_definitions(tvmpc_hw_emulated_config PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 tvmpc_test(hw_bridge_process_test
   SOURCES tests/hw_bridge_process_test.cpp
-  DEPS tvmpc_hw tvmpc_dds tvmpc_hw_process_helpers
+  DEPS tvmpc_hw tvmpc_dds tvmpc_hw_emulated_config
   LABELS integration
   TIMEOUT 120)
 tvmpc_test(hw_swap_test
   SOURCES tests/swap_test.cpp
-  DEPS tvmpc_dds tvmpc_config tvmpc_hw_process_helpers
+  DEPS tvmpc_dds tvmpc_config tvmpc_hw_emulated_config
   LABELS integration
   TIMEOUT 120)
 foreach(test_target hw_bridge_process_test hw_swap_test)

@@ -13,7 +13,7 @@ tvmpc_warnings(tvmpc_mpc_planner)
 tvmpc_test(planner_tests SOURCES tests/planner_core_test.cpp tests/plan_messages_test.cpp
            tests/planner_no_allocation_test.cpp tests/planner_closed_loop_test.cpp
            DEPS tvmpc_planner_translation tvmpc_allocation_counter LABELS unit TIMEOUT 60)
-tvmpc_test(planner_process_tests SOURCES tests/planner_process_test.cpp DEPS tvmpc_dds LABELS integration TIMEOUT 120)
+tvmpc_test(planner_process_tests SOURCES tests/planner_process_test.cpp DEPS tvmpc_dds tvmpc_test_support LABELS integration TIMEOUT 120)
 if(TARGET planner_process_tests)
   add_dependencies(planner_process_tests tvmpc_mpc_planner)
 endif()
@@ -22,4 +22,9 @@ if(TVMPC_BUILD_BENCHMARKS)
   add_executable(planner_bench bench/planner_bench.cpp)
   target_link_libraries(planner_bench PRIVATE tvmpc_planner_core benchmark::benchmark)
   tvmpc_warnings(planner_bench)
+endif()
+
+# Offline planner comparison on the paper's motions (docs/results.md).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare/CMakeLists.txt)
+  add_subdirectory(compare)
 endif()

@@ -5,15 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <thread>
@@ -24,13 +19,13 @@
 #include "common/dds/json_codec.hpp"
 #include "common/dds/message_fields.hpp"
 #include "common/dds/topic_dispatch.hpp"
-
-extern char** environ;
+#include "tests/support/child_process.hpp"
 
 namespace tvmpc::probe {
 namespace {
 
 using namespace std::chrono_literals;
+using tvmpc::testing::ChildProcess;
 
 const char* const kProbe = TVMPC_BINARY_DIR "/services/probe/tvmpc_probe";
 
@@ -39,101 +34,29 @@ uint32_t UniqueDomain() {
   return dds::UniqueDomainId(std::string(info->test_suite_name()) + "." + info->name());
 }
 
-// A child process with stdout/stderr captured; killed and reaped by the destructor.
-class Child {
- public:
-  explicit Child(const std::vector<std::string>& args) {
-    int out_pipe[2];
-    int err_pipe[2];
-    if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-    posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
-    posix_spawn_file_actions_addclose(&actions, err_pipe[0]);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(out_pipe[1]);
-    close(err_pipe[1]);
-    out_fd_ = out_pipe[0];
-    err_fd_ = err_pipe[0];
-    if (rc != 0) {
-      pid_ = -1;
-      throw std::runtime_error(std::string("posix_spawn ") + args[0] + " failed");
-    }
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-    close(out_fd_);
-    close(err_fd_);
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  // Waits up to timeout for exit; returns the exit code, or -1 on timeout / abnormal end.
-  // Collects the output meanwhile.
-  int Wait(std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      Drain(20);
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        Drain(0);
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-    }
-    return -1;
-  }
-  void Kill() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-    }
-  }
-  const std::string& out() const { return out_; }
-  const std::string& err() const { return err_; }
-
- private:
-  void Drain(int timeout_ms) {
-    pollfd fds[2] = {{out_fd_, POLLIN, 0}, {err_fd_, POLLIN, 0}};
-    if (poll(fds, 2, timeout_ms) <= 0) return;
-    char buffer[65536];
-    for (int i = 0; i < 2; ++i) {
-      if ((fds[i].revents & POLLIN) == 0) continue;
-      const ssize_t n = read(fds[i].fd, buffer, sizeof(buffer));
-      if (n > 0) (i == 0 ? out_ : err_).append(buffer, static_cast<size_t>(n));
-    }
-  }
-
-  pid_t pid_ = -1;
-  int out_fd_ = -1;
-  int err_fd_ = -1;
-  std::string out_;
-  std::string err_;
-};
-
 class ProbeTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     setenv("CYCLONEDDS_URI", "file://" TVMPC_SOURCE_DIR "/configs/dds/loopback.xml", 1);
   }
-  ProbeTest() : domain_(UniqueDomain()), participant_(domain_) {}
-  std::vector<std::string> ProbeArgs(std::vector<std::string> extra) const {
+  ProbeTest()
+      : domain_(UniqueDomain()), participant_(domain_), dir_(tvmpc::testing::MakeTempDir("tvmpc_probe_test_")) {}
+  void TearDown() override {
+    if (!HasFailure()) std::filesystem::remove_all(dir_);  // kept for inspection on failure
+  }
+  // A probe on this test's domain with `extra` arguments; its stdout and stderr go to their own
+  // files in this test's directory (ChildProcess::ReadStdout/ReadStderr). Stopped and reaped when
+  // the returned object dies.
+  ChildProcess StartProbe(std::vector<std::string> extra) {
     std::vector<std::string> args{kProbe, "--domain", std::to_string(domain_), "--robot", "probe_test"};
     args.insert(args.end(), extra.begin(), extra.end());
-    return args;
+    const std::string base = dir_ + "/probe_" + std::to_string(++children_);
+    return ChildProcess(args, base + ".out", base + ".err");
   }
   uint32_t domain_;
   dds::Participant participant_;
+  std::string dir_;
+  int children_ = 0;
 };
 
 template <typename M>
@@ -162,12 +85,12 @@ TEST_F(ProbeTest, ChildPublishesEveryFieldIntact) {
       dds::Topic<T> topic(participant_, msg::TopicName("probe_test", topic_suffix));
       dds::QosSettings qos = dds::TopicQos(topic_suffix, true, false);
       dds::Reader<T> reader(participant_, topic, qos);
-      Child child(ProbeArgs({"--publish", topic_suffix, "--json", msg::ToJsonLine(sent), "--timeout", "10"}));
-      ASSERT_TRUE(reader.WaitForData(DDS_SECS(10))) << topic_suffix << ": " << child.err();
+      ChildProcess child = StartProbe({"--publish", topic_suffix, "--json", msg::ToJsonLine(sent), "--timeout", "10"});
+      ASSERT_TRUE(reader.WaitForData(DDS_SECS(10))) << topic_suffix << ": " << child.ReadStderr();
       T received{};
       ASSERT_TRUE(reader.TakeLatest(&received));
       ExpectSameFields(sent, received, topic_suffix);
-      EXPECT_EQ(child.Wait(10s), 0) << topic_suffix << ": " << child.err();
+      EXPECT_EQ(child.WaitExit(10.0), 0) << topic_suffix << ": " << child.ReadStderr();
     });
   }
 }
@@ -183,44 +106,47 @@ TEST_F(ProbeTest, ChildPrintsEveryFieldAsJson) {
       dds::Writer<T> writer(participant_, topic, dds::TopicQos(topic_suffix, true, true));
       // --lockstep: a reliable subscription, so that samples written before the child has
       // matched the writer (discovery is asymmetric) are still delivered.
-      Child child(ProbeArgs({"--topic", topic_suffix, "--count", "2", "--timeout", "10", "--lockstep", "--json"}));
-      ASSERT_TRUE(writer.WaitForReaders(1, DDS_SECS(10))) << child.err();
+      ChildProcess child = StartProbe({"--topic", topic_suffix, "--count", "2", "--timeout", "10", "--lockstep", "--json"});
+      ASSERT_TRUE(writer.WaitForReaders(1, DDS_SECS(10))) << child.ReadStderr();
       ASSERT_TRUE(writer.Write(sent));
       // terrain is keep-last 1: the second write could replace the first before delivery.
       ASSERT_TRUE(writer.WaitForAcks(DDS_SECS(10)));
       ASSERT_TRUE(writer.Write(sent));
-      ASSERT_EQ(child.Wait(10s), 0) << topic_suffix << " out=" << child.out().size() << " bytes, err: " << child.err();
-      const size_t newline = child.out().find('\n');
+      ASSERT_EQ(child.WaitExit(10.0), 0)
+          << topic_suffix << " out=" << child.ReadStdout().size() << " bytes, err: " << child.ReadStderr();
+      const std::string out = child.ReadStdout();
+      const size_t newline = out.find('\n');
       ASSERT_NE(newline, std::string::npos);
-      EXPECT_EQ(std::count(child.out().begin(), child.out().end(), '\n'), 2);
+      EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 2);
       T printed{};
-      msg::FromJsonText(child.out().substr(0, newline), &printed);
+      msg::FromJsonText(out.substr(0, newline), &printed);
       ExpectSameFields(sent, printed, topic_suffix);
     });
   }
 }
 
 TEST_F(ProbeTest, TimeoutsExitOneWithMessage) {
-  Child subscriber(ProbeArgs({"--topic", "low_state", "--timeout", "0.3"}));
-  Child publisher(ProbeArgs({"--publish", "estop", "--timeout", "0.3"}));
-  EXPECT_EQ(subscriber.Wait(10s), 1);
-  EXPECT_NE(subscriber.err().find("timeout: no sample on rt/probe_test/low_state"), std::string::npos)
-      << subscriber.err();
-  EXPECT_EQ(publisher.Wait(10s), 1);
-  EXPECT_NE(publisher.err().find("readers matched"), std::string::npos) << publisher.err();
+  ChildProcess subscriber = StartProbe({"--topic", "low_state", "--timeout", "0.3"});
+  ChildProcess publisher = StartProbe({"--publish", "estop", "--timeout", "0.3"});
+  EXPECT_EQ(subscriber.WaitExit(10.0), 1);
+  EXPECT_NE(subscriber.ReadStderr().find("timeout: no sample on rt/probe_test/low_state"), std::string::npos)
+      << subscriber.ReadStderr();
+  EXPECT_EQ(publisher.WaitExit(10.0), 1);
+  EXPECT_NE(publisher.ReadStderr().find("readers matched"), std::string::npos) << publisher.ReadStderr();
 }
 
 TEST_F(ProbeTest, BadInputExitsTwoWithOneLine) {
-  Child unknown(ProbeArgs({"--topic", "low_stat"}));
-  Child bad_json(ProbeArgs({"--publish", "low_cmd", "--json", R"({"motors": 3})"}));
-  Child bad_flag(ProbeArgs({"--topic", "low_state", "--count", "-4"}));
-  EXPECT_EQ(unknown.Wait(10s), 2);
-  EXPECT_NE(unknown.err().find("unknown topic 'low_stat'"), std::string::npos) << unknown.err();
-  EXPECT_EQ(bad_json.Wait(10s), 2);
-  EXPECT_NE(bad_json.err().find("motors: expected an array of 12 elements"), std::string::npos)
-      << bad_json.err();
-  EXPECT_EQ(bad_flag.Wait(10s), 2);
-  EXPECT_EQ(std::count(bad_flag.err().begin(), bad_flag.err().end(), '\n'), 1) << bad_flag.err();
+  ChildProcess unknown = StartProbe({"--topic", "low_stat"});
+  ChildProcess bad_json = StartProbe({"--publish", "low_cmd", "--json", R"({"motors": 3})"});
+  ChildProcess bad_flag = StartProbe({"--topic", "low_state", "--count", "-4"});
+  EXPECT_EQ(unknown.WaitExit(10.0), 2);
+  EXPECT_NE(unknown.ReadStderr().find("unknown topic 'low_stat'"), std::string::npos) << unknown.ReadStderr();
+  EXPECT_EQ(bad_json.WaitExit(10.0), 2);
+  EXPECT_NE(bad_json.ReadStderr().find("motors: expected an array of 12 elements"), std::string::npos)
+      << bad_json.ReadStderr();
+  EXPECT_EQ(bad_flag.WaitExit(10.0), 2);
+  const std::string bad_flag_err = bad_flag.ReadStderr();
+  EXPECT_EQ(std::count(bad_flag_err.begin(), bad_flag_err.end(), '\n'), 1) << bad_flag_err;
 }
 
 // A publishing process that is killed stops being alive for the reader within about the
@@ -228,9 +154,9 @@ TEST_F(ProbeTest, BadInputExitsTwoWithOneLine) {
 TEST_F(ProbeTest, KilledPublisherLosesLiveliness) {
   dds::Topic<msg::BodyState> topic(participant_, msg::TopicName("probe_test", "body_state"));
   dds::Reader<msg::BodyState> reader(participant_, topic, dds::TopicQos("body_state", false, false));
-  Child child(ProbeArgs({"--publish", "body_state", "--repeat", "1000", "--rate", "50",
-                         "--json", R"({"tick": 42})"}));
-  ASSERT_TRUE(reader.WaitForData(DDS_SECS(10))) << child.err();
+  ChildProcess child = StartProbe({"--publish", "body_state", "--repeat", "1000", "--rate", "50",
+                         "--json", R"({"tick": 42})"});
+  ASSERT_TRUE(reader.WaitForData(DDS_SECS(10))) << child.ReadStderr();
   EXPECT_EQ(reader.publisher_alive_count(), 1);
   child.Kill();
   const auto killed = std::chrono::steady_clock::now();

@@ -7,14 +7,35 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace tvmpc::testing {
 
-ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& log_path) : log_path_(log_path) {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// In the forked child: point `target_fd` at `path` (appended). Failure leaves the inherited fd.
+void RedirectTo(const std::string& path, int target_fd) {
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) return;
+  dup2(fd, target_fd);
+  close(fd);
+}
+
+}  // namespace
+
+ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& log_path)
+    : ChildProcess(std::move(argv), log_path, log_path) {}
+
+ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& stdout_path,
+                           const std::string& stderr_path)
+    : stdout_path_(stdout_path), stderr_path_(stderr_path) {
   if (argv.empty() || access(argv[0].c_str(), X_OK) != 0) {
     throw std::runtime_error("ChildProcess: not an executable: " + (argv.empty() ? std::string() : argv[0]));
   }
@@ -24,12 +45,8 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& log
   if (pid_ == 0) {
     prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the test process
     if (getppid() != parent) _exit(127);
-    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
+    RedirectTo(stdout_path, STDOUT_FILENO);
+    RedirectTo(stderr_path, STDERR_FILENO);
     std::vector<char*> args;
     for (auto& a : argv) args.push_back(a.data());
     args.push_back(nullptr);
@@ -54,9 +71,9 @@ bool ChildProcess::running() {
 }
 
 int ChildProcess::WaitExit(double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
   while (running()) {
-    if (std::chrono::steady_clock::now() > deadline) return -2;
+    if (Clock::now() > deadline) return -2;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (pid_ <= 0) return -1;
@@ -66,21 +83,36 @@ int ChildProcess::WaitExit(double timeout_s) {
 void ChildProcess::Stop(double grace_s) {
   if (!running()) return;
   Signal(SIGTERM);
-  if (WaitExit(grace_s) == -2) {
-    Signal(SIGKILL);
-    WaitExit(5.0);
-  }
+  if (WaitExit(grace_s) == -2) Kill();
 }
+
+void ChildProcess::Kill() {
+  if (!running()) return;
+  Signal(SIGKILL);
+  if (waitpid(pid_, &status_, 0) == pid_) reaped_ = true;
+}
+
+std::string ChildProcess::ReadStdout() const { return ReadTextFile(stdout_path_); }
+std::string ChildProcess::ReadStderr() const { return ReadTextFile(stderr_path_); }
 
 std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-unsigned TestDomainId(unsigned salt) {
-  return 1u + (static_cast<unsigned>(getpid()) * 7u + salt * 13u) % 230u;
+bool WaitForFile(const std::string& path, double timeout_s) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (access(path.c_str(), F_OK) != 0) {
+    if (Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+std::string MakeTempDir(const std::string& prefix) {
+  std::string pattern = "/tmp/" + prefix + "XXXXXX";
+  if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("MakeTempDir: mkdtemp failed for " + pattern);
+  return pattern;
 }
 
 std::string BuiltExecutable(const std::string& relative) { return std::string(TVMPC_BINARY_DIR) + "/" + relative; }

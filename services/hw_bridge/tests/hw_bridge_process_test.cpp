@@ -21,16 +21,19 @@
 #include <vector>
 
 #include "common/dds/dds.hpp"
+#include "common/dds/domain_id.hpp"
 #include "services/hw_bridge/joint_conventions.hpp"
 #include "services/hw_bridge/spine_frames.hpp"
-#include "services/hw_bridge/tests/process_helpers.hpp"
+#include "services/hw_bridge/tests/emulated_config.hpp"
+#include "tests/support/child_process.hpp"
 
 namespace tvmpc::hw {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using test::Child;
-using test::ReadFile;
+using Child = tvmpc::testing::ChildProcess;
+using tvmpc::testing::ReadTextFile;
+using tvmpc::testing::WaitForFile;
 
 struct Record {
   int board;
@@ -39,7 +42,7 @@ struct Record {
 };
 
 std::vector<Record> ReadRecords(const std::string& path) {
-  const std::string bytes = ReadFile(path);
+  const std::string bytes = ReadTextFile(path);
   std::vector<Record> out;
   const std::size_t size = 1 + kSpineTransferBytes;
   for (std::size_t pos = 0; pos + size <= bytes.size(); pos += size) {
@@ -79,12 +82,12 @@ msg::LowCmd StandCommand(uint64_t tick) {
 class Rig {
  public:
   // imu_roll_rad: static body roll the emulated IMU reports.
-  Rig(const std::string& name, int domain_offset, bool dry_run, double imu_roll_rad = 0.0) {
+  Rig(const std::string& name, bool dry_run, double imu_roll_rad = 0.0) {
     dir_ = std::string("/tmp/tvmpc_hw_") + name + "_" + std::to_string(::getpid());
     std::system(("rm -rf " + dir_ + " && mkdir -p " + dir_).c_str());
     config_ = test::WriteEmulatedConfig(dir_);
     record_ = dir_ + "/frames.bin";
-    domain_ = test::TestDomain(domain_offset);
+    domain_ = dds::UniqueDomainId("HwBridgeProcess.Rig." + name);
     ::setenv("CYCLONEDDS_URI",
              ("file://" + std::string(TVMPC_SOURCE_DIR) + "/configs/dds/loopback.xml").c_str(), 1);
 
@@ -94,7 +97,7 @@ class Rig {
                                  record_, "--ready-file", dir_ + "/ready", "--imu-garbage-bytes",
                                  "7", "--imu-roll-rad", std::to_string(imu_roll_rad)},
         dir_ + "/emulator.log");
-    if (!test::WaitForFile(dir_ + "/ready", 10.0))
+    if (!WaitForFile(dir_ + "/ready", 10.0))
       throw std::runtime_error("emulator not ready: " + dir_);
     std::vector<std::string> args{bin + "tvmpc_hw_bridge", "--config", config_, "--domain",
                                   std::to_string(domain_)};
@@ -211,7 +214,7 @@ class Rig {
 };
 
 TEST(HwBridgeProcess, PublishesLowStateEnablesDampsAndStopsCleanly) {
-  Rig rig("main", 0, false);
+  Rig rig("main", false);
   ASSERT_TRUE(rig.WaitForBridge(20.0))
       << "bridge not discovered; see " << rig.dir() << "/bridge.log";
 
@@ -332,18 +335,19 @@ TEST(HwBridgeProcess, MissingDeviceIsASetupErrorNamingThePath) {
   const std::string config = test::WriteEmulatedConfig(dir);  // no emulator is started
   const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/tvmpc_hw_bridge";
   {
-    Child bridge({bin, "--config", config, "--domain", std::to_string(test::TestDomain(57))},
+    const uint32_t domain = dds::UniqueDomainId("HwBridgeProcess.MissingDevice");
+    Child bridge({bin, "--config", config, "--domain", std::to_string(domain)},
                  dir + "/bridge.log");
     EXPECT_EQ(bridge.WaitExit(20.0), 1);
   }
-  const std::string log = ReadFile(dir + "/bridge.log");
+  const std::string log = ReadTextFile(dir + "/bridge.log");
   EXPECT_NE(log.find(dir + "/spine0.sock"), std::string::npos) << log;
   std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(HwBridgeProcess, DryRunNeverEnablesTheMotors) {
   constexpr double kRoll = 0.3;  // the emulated IMU reports a body rolled by 0.3 rad about +x
-  Rig rig("dry", 101, true, kRoll);
+  Rig rig("dry", true, kRoll);
   ASSERT_TRUE(rig.WaitForBridge(20.0))
       << "bridge not discovered; see " << rig.dir() << "/bridge.log";
   rig.StartCommands(StandCommand);

@@ -19,7 +19,9 @@
 
 #include "common/config/yaml_config.hpp"
 #include "common/dds/dds.hpp"
-#include "services/hw_bridge/tests/process_helpers.hpp"
+#include "common/dds/domain_id.hpp"
+#include "services/hw_bridge/tests/emulated_config.hpp"
+#include "tests/support/child_process.hpp"
 
 namespace tvmpc::hw {
 namespace {
@@ -142,13 +144,13 @@ class SwapTest : public ::testing::Test {
   ::testing::AssertionResult ProbeHardwareBridge(BridgeSignature* out) {
     const std::string bin = std::string(TVMPC_BINARY_DIR) + "/services/hw_bridge/";
     const std::string config = test::WriteEmulatedConfig(dir_);
-    test::Child emulator(
+    tvmpc::testing::ChildProcess emulator(
         {bin + "tvmpc_hw_emulator", "--config", config, "--ready-file", dir_ + "/ready"},
         dir_ + "/emulator.log");
-    if (!test::WaitForFile(dir_ + "/ready", 10.0))
+    if (!tvmpc::testing::WaitForFile(dir_ + "/ready", 10.0))
       return ::testing::AssertionFailure() << "emulator not ready";
-    const unsigned domain = test::TestDomain(11);
-    test::Child bridge(
+    const unsigned domain = dds::UniqueDomainId("HwSwap.hw_bridge");
+    tvmpc::testing::ChildProcess bridge(
         {bin + "tvmpc_hw_bridge", "--config", config, "--domain", std::to_string(domain)},
         dir_ + "/hw_bridge.log");
     return ProbeBridge(domain, out);
@@ -198,8 +200,8 @@ TEST_F(SwapTest, SimulatorAndHardwareBridgeAreInterchangeable) {
   ASSERT_TRUE(ProbeHardwareBridge(&hw));
   BridgeSignature sim;
   {
-    const unsigned domain = test::TestDomain(23);
-    test::Child bridge(
+    const unsigned domain = dds::UniqueDomainId("HwSwap.sim_bridge");
+    tvmpc::testing::ChildProcess bridge(
         {sim_bin, "--config", std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml",
          "--domain", std::to_string(domain)},
         dir_ + "/sim_bridge.log");
@@ -247,8 +249,8 @@ TEST_F(SwapTest, SameCompositionThroughTheLauncher) {
   for (int variant = 0; variant < 2; ++variant) {
     const std::string composition = dir_ + "/swap_" + std::to_string(variant) + ".yaml";
     std::ofstream(composition) << header << entries[variant];
-    const unsigned domain = test::TestDomain(31 + variant);
-    test::Child launcher({repo + "/deploy/launch", composition, "--build-dir", build, "--domain",
+    const unsigned domain = dds::UniqueDomainId("HwSwap.launch_" + std::to_string(variant));
+    tvmpc::testing::ChildProcess launcher({repo + "/deploy/launch", composition, "--build-dir", build, "--domain",
                           std::to_string(domain), "--timeout", "90"},
                          dir_ + "/launch_" + std::to_string(variant) + ".log");
     ASSERT_TRUE(ProbeBridge(domain, &signatures[variant]))

@@ -1,66 +1,24 @@
 // tvmpc_mpc_planner as a process on a private DDS domain (loopback config), in lockstep: body_state samples for
 // ticks 1..39 in, exactly one MpcPlan_ per plan tick (13, 26, 39) out, each tagged with its tick; SIGTERM stops it
-// with exit code 0. The child is killed and reaped on every exit path.
+// with exit code 0. The child (tests/support ChildProcess) is stopped and reaped on every exit path.
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "common/dds/dds.hpp"
 #include "common/dds/domain_id.hpp"
+#include "tests/support/child_process.hpp"
 
 namespace tvmpc::planner {
 namespace {
 
 using namespace std::chrono_literals;
-
-// Owns a spawned process: SIGTERM + reap via Stop(), SIGKILL + reap in the destructor.
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-  }
-  ~Process() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
-  // SIGTERM, then the exit code (−1 if it did not exit normally within the timeout).
-  int Stop(std::chrono::milliseconds timeout) {
-    if (pid_ <= 0) return -1;
-    kill(pid_, SIGTERM);
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      int status = 0;
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    return -1;
-  }
-  bool running() const { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
-
- private:
-  pid_t pid_ = -1;
-};
 
 msg::BodyState Standing(std::uint64_t tick) {
   msg::BodyState b{};
@@ -81,16 +39,19 @@ msg::BodyState Standing(std::uint64_t tick) {
 TEST(PlannerProcess, LockstepPublishesOnePlanPerPlanTick) {
   setenv("CYCLONEDDS_URI", "file://" TVMPC_SOURCE_DIR "/configs/dds/loopback.xml", 1);
   const uint32_t domain = dds::UniqueDomainId("PlannerProcess.LockstepPublishesOnePlanPerPlanTick");
-  Process planner({TVMPC_BINARY_DIR "/services/mpc_planner/tvmpc_mpc_planner", "--config",
-                   TVMPC_SOURCE_DIR "/configs/mpc_planner.yaml", "--domain", std::to_string(domain), "--robot",
-                   "planner_test", "--lockstep", "--log-level", "warn"});
+  const std::string log_dir = tvmpc::testing::MakeTempDir("tvmpc_planner_process_");
+  tvmpc::testing::ChildProcess planner(
+      {tvmpc::testing::BuiltExecutable("services/mpc_planner/tvmpc_mpc_planner"), "--config",
+       TVMPC_SOURCE_DIR "/configs/mpc_planner.yaml", "--domain", std::to_string(domain), "--robot", "planner_test",
+       "--lockstep", "--log-level", "warn"},
+      log_dir + "/planner.log");
   dds::Participant participant(domain);
   dds::Topic<msg::BodyState> body_topic(participant, msg::TopicName("planner_test", msg::topic::kBodyState));
   dds::Topic<msg::MpcPlan> plan_topic(participant, msg::TopicName("planner_test", msg::topic::kMpcPlan));
   dds::Writer<msg::BodyState> body_writer(participant, body_topic, dds::TopicQos(msg::topic::kBodyState, true, true));
   dds::Reader<msg::MpcPlan> plan_reader(participant, plan_topic, dds::TopicQos(msg::topic::kMpcPlan, true, false));
-  ASSERT_TRUE(body_writer.WaitForReaders(1, 20'000'000'000)) << "planner did not subscribe to body_state";
-  ASSERT_TRUE(plan_reader.WaitForWriters(1, 20'000'000'000)) << "planner did not publish mpc_plan";
+  ASSERT_TRUE(body_writer.WaitForReaders(1, 20'000'000'000)) << "planner did not subscribe to body_state\n" << planner.ReadStdout();
+  ASSERT_TRUE(plan_reader.WaitForWriters(1, 20'000'000'000)) << "planner did not publish mpc_plan\n" << planner.ReadStdout();
 
   for (std::uint64_t tick = 1; tick <= 39; ++tick) ASSERT_TRUE(body_writer.Write(Standing(tick)));
 
@@ -117,7 +78,9 @@ TEST(PlannerProcess, LockstepPublishesOnePlanPerPlanTick) {
   std::this_thread::sleep_for(200ms);
   EXPECT_FALSE(plan_reader.TakeLatest(&plan));
   EXPECT_TRUE(planner.running());
-  EXPECT_EQ(planner.Stop(10s), 0);
+  planner.Signal(SIGTERM);
+  EXPECT_EQ(planner.WaitExit(10.0), 0) << planner.ReadStdout();
+  if (!HasFailure()) std::filesystem::remove_all(log_dir);  // kept for inspection on failure
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "common/dds/dds.hpp"
+#include "common/dds/domain_id.hpp"
 #include "tests/support/child_process.hpp"
 
 namespace tvmpc::estimator {
@@ -19,7 +20,7 @@ namespace {
 const std::string kSource = TVMPC_SOURCE_DIR;
 
 TEST(EstimatorWithSimulator, StandingAndPushedTracksGroundTruth) {
-  const unsigned domain = tvmpc::testing::TestDomainId(41);
+  const unsigned domain = dds::UniqueDomainId("EstimatorWithSimulator.StandingAndPushedTracksGroundTruth");
   setenv("CYCLONEDDS_URI", ("file://" + kSource + "/configs/dds/loopback.xml").c_str(), 1);
   const std::string dom = std::to_string(domain);
   const std::string log_dir = ::testing::TempDir();
