@@ -139,7 +139,7 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
 
     if (out.safety_trip != SafetyCause::kNone) {
       const std::string text = std::string("safety: ") + SafetyCauseName(out.safety_trip) + ": damping";
-      log.Error(text, {{"tick", out.tick}});
+      log.Error(text, {{"tick", out.tick}, {"joint", out.fault_joint}, {"value", out.fault_value}});
       heartbeat.SetError(text);
     }
     if (out.request_refused) {

@@ -9,6 +9,7 @@ namespace tvmpc::wbc_service {
 namespace {
 
 constexpr double kGravity = 9.81;
+constexpr double kSwingReachFraction = 0.95;  // knee stays above ~0.6 rad at the reach limit
 
 Eigen::Vector3d RollPitchYaw(const Eigen::Matrix3d& R) {
   return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
@@ -125,13 +126,15 @@ void WbcCore::HandleCommand(const HighCommandInput& cmd, WbcOutputs* out) {
   Enter(cmd.mode, out);
 }
 
-SafetyCause WbcCore::CheckSafety(const WbcInputs& in) const {
+SafetyCause WbcCore::CheckSafety(const WbcInputs& in, WbcOutputs* out) const {
   if (mode_ == ControlMode::kPassive || mode_ == ControlMode::kDamping) return SafetyCause::kNone;
   if (!in.joints.q.allFinite() || !in.joints.dq.allFinite()) return SafetyCause::kNonFinite;
   const double margin = config_.safety.joint_limit_margin_rad;
   for (int j = 0; j < wbc::kNumJoints; ++j) {
     const auto& joint = model_.joints[static_cast<size_t>(j)];
     if (in.joints.q(j) < joint.lower_rad - margin || in.joints.q(j) > joint.upper_rad + margin) {
+      out->fault_joint = j;
+      out->fault_value = in.joints.q(j);
       return SafetyCause::kJointLimit;
     }
   }
@@ -147,7 +150,10 @@ SafetyCause WbcCore::CheckSafety(const WbcInputs& in) const {
   if (mode_ != ControlMode::kLeap) {
     const Eigen::Matrix3d R = b.orientation.normalized().toRotationMatrix();
     const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
-    if (tilt > config_.safety.max_tilt_rad) return SafetyCause::kTiltLimit;
+    if (tilt > config_.safety.max_tilt_rad) {
+      out->fault_value = tilt;
+      return SafetyCause::kTiltLimit;
+    }
   }
   const bool needs_plan = mode_ == ControlMode::kLocomotion || mode_ == ControlMode::kLeap || has_plan_;
   if (needs_plan && !PlanFresh()) return SafetyCause::kPlanStale;
@@ -247,6 +253,13 @@ bool WbcCore::ComputeWbc(const WbcInputs& in, WbcOutputs* out) {
         swing_active_[l] = true;
       }
       swing_[l].Evaluate(now_s_, &c.foot_position_W[l], &c.foot_velocity_W[l], &c.foot_acceleration_W[l]);
+      // Keep the swing target inside the leg's reach (kSwingReachFraction of thigh + shank from the
+      // hip-pitch joint) so that an unreachable foothold never straightens the knee through zero.
+      const auto& geometry = model_.legs[l].geometry;
+      const double reach = kSwingReachFraction * (geometry.l2_m + geometry.l3_m);
+      const Eigen::Vector3d& hip = fk_data_.p_W_body[static_cast<size_t>(model::BodyIndex(leg, 1))];
+      const Eigen::Vector3d offset = c.foot_position_W[l] - hip;
+      if (offset.norm() > reach) c.foot_position_W[l] = hip + offset * (reach / offset.norm());
     }
   }
   for (auto& f : c.force_W) f = f.cwiseMax(-fmax).cwiseMin(fmax);
@@ -327,7 +340,9 @@ void WbcCore::Step(const WbcInputs& in, WbcOutputs* out) {
   }
   if (in.new_command != nullptr) HandleCommand(*in.new_command, out);
 
-  SafetyCause cause = CheckSafety(in);
+  out->fault_joint = -1;
+  out->fault_value = 0.0;
+  SafetyCause cause = CheckSafety(in, out);
   if (cause == SafetyCause::kNone && in.new_plan != nullptr && !PlanValid(*in.new_plan) && UsesWbc(mode_)) {
     cause = SafetyCause::kNonFinite;
   }

@@ -80,6 +80,8 @@ struct WbcOutputs {
   ControlMode mode = ControlMode::kPassive;
   bool mode_changed = false;
   SafetyCause safety_trip = SafetyCause::kNone;  // the safety action taken this tick, if any
+  int fault_joint = -1;                          // joint index of a kJointLimit trip (else -1)
+  double fault_value = 0.0;                      // its angle [rad], or the tilt of kTiltLimit [rad]
   bool request_refused = false;                  // a HighCmd_ mode request was refused this tick
   ControlMode refused_request = ControlMode::kPassive;
   const char* refuse_reason = "";                // static text
@@ -123,7 +125,7 @@ class WbcCore {
  private:
   void HandleCommand(const HighCommandInput& cmd, WbcOutputs* out);
   void Enter(ControlMode mode, WbcOutputs* out);
-  SafetyCause CheckSafety(const WbcInputs& in) const;
+  SafetyCause CheckSafety(const WbcInputs& in, WbcOutputs* out) const;
   bool UsesWbc(ControlMode m) const;
   bool PlanFresh() const;
   void StartInterpolation(const Eigen::Vector3d& target, const JointInterpolationConfig& c);

@@ -14,7 +14,7 @@ namespace {
 using M = ControlMode;
 
 // A plan at `tick` whose predicted trunk rises linearly and rotates about z at a constant rate;
-// legs FR and HL swing on odd steps (a trot-like schedule).
+// legs FR and HL swing on odd absolute MPC steps (a trot-like schedule).
 PlanData MovingPlan(uint64_t tick, double dt, double z0) {
   PlanData p;
   p.tick = tick;
@@ -29,7 +29,9 @@ PlanData MovingPlan(uint64_t tick, double dt, double z0) {
     x.tail<4>() << q.w(), q.x(), q.y(), q.z();
   }
   for (int k = 0; k < p.horizon; ++k) {
-    const bool odd = (k % 2) == 1;
+    // Alternate with the absolute MPC step (13 ticks, configs/wbc.yaml) so that a plan sent every
+    // period switches the pair in contact at step 0.
+    const bool odd = ((k + static_cast<int>(tick / 13)) % 2) == 1;
     p.stance[static_cast<size_t>(k)] = {!odd, true, true, !odd};
     for (int leg = 0; leg < 4; ++leg) {
       p.force_W[static_cast<size_t>(k)][static_cast<size_t>(leg)] = Eigen::Vector3d(k, leg, 20.0);
@@ -43,7 +45,7 @@ PlanData MovingPlan(uint64_t tick, double dt, double z0) {
 }
 
 TEST(PlanFollower, ForcesHoldPerStepStatesInterpolate) {
-  const PlanData p = MovingPlan(100, 0.026, 0.3);
+  const PlanData p = MovingPlan(104, 0.026, 0.3);
   PlanSample s;
   ASSERT_TRUE(SamplePlan(p, 0.026 * 3.25, &s));
   EXPECT_EQ(s.step, 3);
@@ -165,7 +167,7 @@ TEST(WbcCore, StepAllocatesNothingAfterWarmUp) {
   cmd.sequence = 50;
   cmd.mode = M::kLocomotion;
   int64_t allocations = 0;
-  int wbc_ticks = 0;
+  int wbc_ticks = 0, swing_ticks = 0;
   for (int i = 0; i < 20 * period; ++i, ++tick) {
     WbcInputs in = testing::StandingInputs(core.config(), tick);
     if (i % period == 0) {
@@ -177,10 +179,56 @@ TEST(WbcCore, StepAllocatesNothingAfterWarmUp) {
     core.Step(in, &out);
     if (i >= 2 * period) allocations += tvmpc::testing::AllocationCount() - before;
     wbc_ticks += core.mode() == M::kLocomotion;
+    swing_ticks += !core.last_wbc_command().stance[0];
   }
   EXPECT_EQ(core.mode(), M::kLocomotion) << SafetyCauseName(core.last_safety_cause());
   EXPECT_EQ(wbc_ticks, 20 * period);
   EXPECT_EQ(allocations, 0);
+  EXPECT_GT(swing_ticks, 5 * period) << "the measured ticks must include swing legs";
+}
+
+}  // namespace
+}  // namespace tvmpc::wbc_service
+
+namespace tvmpc::wbc_service {
+namespace {
+
+// An unreachable foothold (2 m away) never becomes an unreachable swing-foot target: the target is
+// kept within 0.95 (thigh + shank) of the hip-pitch joint.
+TEST(WbcCore, SwingTargetStaysWithinReach) {
+  WbcCore core(testing::TestWbcConfig());
+  WbcOutputs out;
+  uint64_t tick = testing::BringToBalance(&core, &out);
+  const int period = core.config().planner.mpc_period_ticks;
+  const double dt = period * core.tick_s();
+  HighCommandInput cmd;
+  cmd.sequence = 60;
+  cmd.mode = M::kLocomotion;
+  double worst = 0.0;
+  bool swung = false;
+  for (int i = 0; i < 4 * period; ++i, ++tick) {
+    WbcInputs in = testing::StandingInputs(core.config(), tick);
+    PlanData plan;
+    if (i % period == 0) {
+      plan = MovingPlan(tick, dt, 0.30);
+      plan.foothold_W[0] = Eigen::Vector3d(2.0, -0.1, 0.02);
+      in.new_plan = &plan;
+    }
+    if (i == 1) in.new_command = &cmd;
+    core.Step(in, &out);
+    const wbc::WbcCommand& c = core.last_wbc_command();
+    if (core.mode() == M::kLocomotion && !c.stance[0]) {
+      swung = true;
+      const auto& g = core.robot_model().legs[0].geometry;
+      // Hip-pitch joint of FR in the standing input: trunk at (0, 0, 0.30), level.
+      const Eigen::Vector3d hip = Eigen::Vector3d(0, 0, 0.30) + core.robot_model().legs[0].p_trunk_hip +
+                                  core.robot_model().joints[static_cast<size_t>(model::JointIndex(0, 1))].p_parent_joint;
+      worst = std::max(worst, (c.foot_position_W[0] - hip).norm() / (g.l2_m + g.l3_m));
+    }
+  }
+  ASSERT_TRUE(swung);
+  EXPECT_LE(worst, 0.95 + 1e-9);
+  EXPECT_GT(worst, 0.9) << "the far foothold should pull the target to the reach limit";
 }
 
 }  // namespace
