@@ -248,8 +248,19 @@ bool WbcCore::ComputeWbc(const WbcInputs& in, WbcOutputs* out) {
         continue;
       }
       if (!swing_active_[l]) {
-        swing_[l].Reset(fk_data_.p_W_foot[l], plan_.foothold_W[l], now_s_, plan_.swing_duration_s[l],
-                        config_.swing_height_m, plan_.plane_rotation[l].col(2));
+        // Land when the plan's schedule next has this leg in stance (so a swing detected late still
+        // ends on time); without one in the horizon, use the plan's swing duration.
+        const double plan_time_s = static_cast<double>(plan_.tick) * tick_s_;
+        double duration = plan_.swing_duration_s[l];
+        for (int n = sample_.step + 1; n < plan_.horizon; ++n) {
+          if (plan_.stance[static_cast<size_t>(n)][l]) {
+            duration = plan_time_s + n * plan_.dt_s - now_s_;
+            break;
+          }
+        }
+        if (!(duration > tick_s_)) duration = std::max(plan_.dt_s, tick_s_);
+        swing_[l].Reset(fk_data_.p_W_foot[l], plan_.foothold_W[l], now_s_, duration, config_.swing_height_m,
+                        plan_.plane_rotation[l].col(2));
         swing_active_[l] = true;
       }
       swing_[l].Evaluate(now_s_, &c.foot_position_W[l], &c.foot_velocity_W[l], &c.foot_acceleration_W[l]);
