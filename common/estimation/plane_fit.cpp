@@ -69,17 +69,4 @@ const Plane& PlaneFit::Fit() {
   return plane_;
 }
 
-Eigen::Matrix3d PlaneRotation(const Eigen::Vector3d& normal_in) {
-  const Eigen::Vector3d n = normal_in.normalized();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
-  if (std::abs(n.dot(axis)) > 0.9) axis = Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d t1 = (axis - axis.dot(n) * n).normalized();
-  const Eigen::Vector3d t2 = n.cross(t1);
-  Eigen::Matrix3d R;
-  R.col(0) = t1;
-  R.col(1) = t2;
-  R.col(2) = n;
-  return R;
-}
-
 }  // namespace tvmpc::estimation

@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "common/math/plane_frame.hpp"
+
 namespace tvmpc::estimation {
 
 struct Plane {
@@ -49,7 +51,8 @@ class PlaneFit {
 };
 
 // Rotation R_pl whose columns are two tangent axes and the normal of a plane, in W; the first
-// tangent is the world x axis projected into the plane (or y if x is nearly normal).
-Eigen::Matrix3d PlaneRotation(const Eigen::Vector3d& normal);
+// tangent is the world x axis projected into the plane (or y if x is normal to within 1e-6):
+// common/math/plane_frame.hpp.
+using math::PlaneRotation;
 
 }  // namespace tvmpc::estimation

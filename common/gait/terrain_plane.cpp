@@ -8,18 +8,6 @@ namespace {
 constexpr double kMinVerticalNormal = 0.1;
 }
 
-Eigen::Matrix3d PlaneRotation(const Eigen::Vector3d& normal_world) {
-  const Eigen::Vector3d n = normal_world.normalized();
-  Eigen::Vector3d t1 = Eigen::Vector3d::UnitX() - n.x() * n;
-  if (t1.norm() < 1e-6) t1 = Eigen::Vector3d::UnitY() - n.y() * n;
-  t1.normalize();
-  Eigen::Matrix3d r;
-  r.col(0) = t1;
-  r.col(1) = n.cross(t1);
-  r.col(2) = n;
-  return r;
-}
-
 double PlaneHeightAt(const TerrainPlane& plane, double x, double y) {
   const Eigen::Vector3d& n = plane.normal_world;
   const Eigen::Vector3d& p0 = plane.point_world;

@@ -4,6 +4,8 @@
 // projection of a foothold onto the plane.
 #include <Eigen/Dense>
 
+#include "common/math/plane_frame.hpp"
+
 namespace tvmpc::gait {
 
 struct TerrainPlane {
@@ -12,9 +14,9 @@ struct TerrainPlane {
   double mu = 0.4;                                          // Coulomb friction coefficient
 };
 
-// Columns: tangent1 = world x projected into the plane (world y if the normal is along x), tangent2 = n × t1,
-// normal. A proper rotation for any nonzero normal (the normal is normalized here).
-Eigen::Matrix3d PlaneRotation(const Eigen::Vector3d& normal_world);
+// R_pl of a plane from its normal (common/math/plane_frame.hpp): tangent1 = world x projected into the plane
+// (world y if the normal is along x), tangent2 = n × t1, normal.
+using math::PlaneRotation;
 
 // Height of the plane above the world xy point (x, y). Planes steeper than ~84° (|n_z| < 0.1) have no useful
 // height function; the point's own projection along the normal is then used by ProjectOntoPlane.

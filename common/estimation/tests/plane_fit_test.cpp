@@ -60,14 +60,5 @@ TEST(PlaneFit, DegenerateInputsKeepThePreviousPlaneWithZeroQuality) {
   EXPECT_EQ(line.num_points(), 4);
 }
 
-TEST(PlaneFit, PlaneRotationColumnsAreTangentsAndNormal) {
-  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, 0.9).normalized();
-  const Eigen::Matrix3d R = PlaneRotation(n);
-  EXPECT_TRUE((R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-12));
-  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
-  EXPECT_TRUE(R.col(2).isApprox(n, 1e-12));
-  EXPECT_GT(R.col(0).x(), 0.0);  // first tangent follows world x
-}
-
 }  // namespace
 }  // namespace tvmpc::estimation

@@ -64,18 +64,6 @@ TEST(Footstep, ProjectedOntoTheFootsPlane) {
   EXPECT_NEAR(DistanceAbovePlane(slope, p), 0.0, 1e-12);
 }
 
-TEST(TerrainPlane, RotationIsProperWithNormalLast) {
-  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.3, 0.9).normalized();
-  const Eigen::Matrix3d r = PlaneRotation(n);
-  EXPECT_NEAR((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
-  EXPECT_NEAR((r.col(2) - n).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(r.col(1).x(), 0.0, 1e-12) << "tangent1 is world x projected into the plane";
-  EXPECT_NEAR((PlaneRotation(Eigen::Vector3d::UnitZ()) - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
-  const Eigen::Matrix3d wall = PlaneRotation(Eigen::Vector3d::UnitX());
-  EXPECT_NEAR(wall.determinant(), 1.0, 1e-12);
-}
-
 TEST(HorizonSchedule, TrotContactsAndFootPositions) {
   GaitScheduler scheduler(kDt, GaitType::kTrot);
   ScheduleRequest req;
