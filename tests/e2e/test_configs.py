@@ -40,6 +40,10 @@ class DerivedConfigs(unittest.TestCase):
         self.assertEqual(differences(base, derived), ["planner"])
         self.assertEqual(derived["planner"], "convex_mpc")
 
+    def test_slope_estimator_only_drops_the_foot_height(self):
+        base, derived = load("state_estimator.yaml"), load("state_estimator_slope.yaml")
+        self.assertEqual(differences(base, derived), ["kalman.use_foot_height"])
+
     def test_hw_commander_only_swaps_the_motion_source(self):
         base, derived = load("commander.yaml"), load("commander_hw.yaml")
         self.assertEqual(differences(base, derived), ["motion_source"])
@@ -60,7 +64,7 @@ class Compositions(unittest.TestCase):
                 with open(path, "w", encoding="utf-8") as f:
                     f.write("#!/bin/sh\nexit 0\n")
                 os.chmod(path, 0o755)
-            for name in ("sim_stand", "sim_trot", "sim_trot_convex", "hw_trot"):
+            for name in ("sim_stand", "sim_trot", "sim_trot_convex", "sim_slope", "hw_trot"):
                 result = subprocess.run(
                     [sys.executable, os.path.join(REPO, "deploy", "launch"), name, "--check", "--lockstep"
                      if name != "hw_trot" else "--domain=7", "--build-dir", build, "--record", "/tmp/x.jsonl",

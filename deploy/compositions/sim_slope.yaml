@@ -1,0 +1,48 @@
+# Paper scenario: walking on a 15 deg slope with the body aligned to it. sim_trot with the slope
+# terrain in the simulator, the estimator without the flat-ground foot-height measurement
+# (configs/state_estimator_slope.yaml) and configs/scenarios/slope_walk.yaml, which publishes the
+# plane on Terrain_ and commands terrain_mode known_plane.
+#   deploy/launch sim_slope --lockstep --summary out/slope.json --record out/slope.jsonl
+name: sim_slope
+description: full stack on the 15 deg slope (configs/terrain/slope_15deg.yaml), slope_walk scenario
+robot: mc
+dds_profile: configs/dds/loopback.xml
+domain: auto
+time_mode: realtime
+stop_grace_s: 5
+heartbeat_timeout_s: 30
+processes:
+  - name: sim_bridge
+    executable: sim_bridge/tvmpc_sim_bridge
+    config: configs/sim_bridge.yaml
+    args: [--terrain, "{repo}/configs/terrain/slope_15deg.yaml"]
+    lockstep_args: [--lockstep]
+  - name: state_estimator
+    executable: services/state_estimator/tvmpc_state_estimator
+    config: configs/state_estimator_slope.yaml
+    lockstep_args: [--lockstep]
+    after: sim_bridge
+  - name: mpc_planner
+    executable: services/mpc_planner/tvmpc_mpc_planner
+    config: configs/mpc_planner.yaml
+    lockstep_args: [--lockstep]
+    after: state_estimator
+  - name: wbc
+    executable: services/wbc/tvmpc_wbc_service
+    config: configs/wbc_with_planner.yaml
+    lockstep_args: [--lockstep]
+    after: [state_estimator, mpc_planner]
+  - name: recorder
+    executable: services/recorder/tvmpc_recorder
+    record_arg: --output
+    after: sim_bridge
+    required: false
+  - name: commander
+    executable: services/commander/tvmpc_commander
+    config: configs/commander.yaml
+    args: [--scenario, "{repo}/configs/scenarios/slope_walk.yaml"]
+    lockstep_args: [--lockstep]
+    after: [wbc, mpc_planner, state_estimator, sim_bridge]
+    scenario_arg: --scenario
+    summary_arg: --summary
+    terminal: true
