@@ -51,8 +51,11 @@ bool HasBound(double b) { return std::abs(b) < kInfinity; }
 bool AnyNaN(const Eigen::VectorXd& v) { return v.hasNaN(); }
 
 // Branch-free finiteness test: x·0 is 0 for finite x and NaN for ±inf or NaN.
-bool AllFinite(const Eigen::MatrixXd& m) {
-  return m.size() == 0 || std::isfinite((m.array() * 0.0).sum());
+// Takes any dense expression by reference: a VectorXd bound to `const MatrixXd&` would be copied
+// into a temporary matrix (one heap allocation per Solve).
+template <class Derived>
+bool AllFinite(const Eigen::DenseBase<Derived>& m) {
+  return m.size() == 0 || std::isfinite((m.derived().array() * 0.0).sum());
 }
 
 }  // namespace

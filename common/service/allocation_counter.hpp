@@ -14,4 +14,11 @@ namespace tvmpc::testing {
 // Number of calls to any form of operator new since the program started.
 int64_t AllocationCount();
 
+// Number of malloc-family calls (malloc, calloc, realloc, aligned_alloc, memalign, posix_memalign)
+// made by the CALLING thread since it started. This also sees Eigen's heap temporaries (Eigen calls
+// malloc directly, not operator new) and C libraries; other threads (e.g. Cyclone's) do not count.
+// glibc's __libc_* entry points are interposed. Returns -1 where interposition is off
+// (AddressSanitizer owns malloc): callers then check AllocationCount() only.
+int64_t HeapAllocationCount();
+
 }  // namespace tvmpc::testing

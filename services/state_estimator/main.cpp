@@ -3,7 +3,7 @@
 //
 // No low_state yet: lifecycle inactive, nothing published. low_state silent for stale_timeout_s
 // (wall time): one BodyState_ per stale period repeating the last tick with status stale_input,
-// lifecycle degraded, counted. Diagnostics counters: 0 samples, 1 NaN samples rejected, 2 stale
+// lifecycle degraded, counted (in lockstep only the lifecycle and the counter: see the loop). Diagnostics counters: 0 samples, 1 NaN samples rejected, 2 stale
 // events, 3 filter failures. Exit: 0 on SIGINT/SIGTERM, 1 on a setup error, 2 on bad arguments.
 #include <iostream>
 
@@ -79,9 +79,13 @@ int Run(const service::Options& options, bool lockstep) {
       received_any = true;
       last_sample_ns = now_ns;
     } else if (received_any && now_ns - last_sample_ns > stale_ns && now_ns - last_stale_report_ns > stale_ns) {
-      core.MarkStale(&estimate);
-      ToMsg(estimate, &body_msg);
-      body_writer.Write(body_msg);
+      // In lockstep a silent low_state means the loop waits for a slow participant, not that data
+      // is old: report it in diagnostics only, never re-publish a tick (consumers wait for k+1).
+      if (!lockstep) {
+        core.MarkStale(&estimate);
+        ToMsg(estimate, &body_msg);
+        body_writer.Write(body_msg);
+      }
       ++stale_events;
       last_stale_report_ns = now_ns;
       if (heartbeat.state() != msg::Lifecycle::kDegraded) {

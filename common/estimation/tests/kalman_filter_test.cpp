@@ -153,8 +153,12 @@ TEST(LegKalmanFilter, RejectsBadTimeStepAndDoesNotAllocate) {
   EXPECT_EQ(kf.state(), before);
   kf.Step(0.002, Eigen::Vector3d::Zero(), R, meas);  // warm-up
   const int64_t allocations = tvmpc::testing::AllocationCount();
+  const int64_t heap = tvmpc::testing::HeapAllocationCount();
   for (int k = 0; k < 100; ++k) kf.Step(0.002, Eigen::Vector3d(0.1, 0, 0), R, meas);
   EXPECT_EQ(tvmpc::testing::AllocationCount() - allocations, 0);
+  if (heap >= 0) {
+    EXPECT_EQ(tvmpc::testing::HeapAllocationCount() - heap, 0);  // Eigen temporaries too
+  }
 }
 
 }  // namespace

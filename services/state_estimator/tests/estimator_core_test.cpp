@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -145,9 +146,15 @@ TEST_F(Fixture, StepDoesNotAllocateAfterWarmUp) {
   EstimatorCore core(robot, cfg);
   BodyEstimate e;
   for (uint64_t k = 0; k < 5; ++k) core.Step(StandingInputs(k), &e);
+  std::vector<EstimatorInputs> inputs;
+  for (uint64_t k = 5; k < 200; ++k) inputs.push_back(StandingInputs(k));
   const int64_t before = tvmpc::testing::AllocationCount();
-  for (uint64_t k = 5; k < 200; ++k) core.Step(StandingInputs(k), &e);
+  const int64_t heap = tvmpc::testing::HeapAllocationCount();
+  for (const auto& in : inputs) core.Step(in, &e);
   EXPECT_EQ(tvmpc::testing::AllocationCount() - before, 0);
+  if (heap >= 0) {
+    EXPECT_EQ(tvmpc::testing::HeapAllocationCount() - heap, 0);  // Eigen temporaries too
+  }
 }
 
 TEST(EstimatorConfig, BadValuesAreClearErrors) {
