@@ -64,7 +64,7 @@ class Compositions(unittest.TestCase):
                 with open(path, "w", encoding="utf-8") as f:
                     f.write("#!/bin/sh\nexit 0\n")
                 os.chmod(path, 0o755)
-            for name in ("sim_stand", "sim_trot", "sim_trot_convex", "sim_slope", "hw_trot"):
+            for name in ("sim_stand", "sim_trot", "sim_trot_convex", "sim_slope", "sim_leap", "hw_trot"):
                 result = subprocess.run(
                     [sys.executable, os.path.join(REPO, "deploy", "launch"), name, "--check", "--lockstep"
                      if name != "hw_trot" else "--domain=7", "--build-dir", build, "--record", "/tmp/x.jsonl",

@@ -55,7 +55,8 @@ TEST(Scenario, LoadsPhasesAndCriteria) {
 
 TEST(Scenario, ShippedScenariosLoad) {
   for (const char* name : {"walk_demo", "stand_balance", "trot_forward", "trot_turn", "bound_in_place", "pronk_in_place",
-                           "bench_trot_20s", "slope_walk"}) {
+                           "bench_trot_20s", "slope_walk",
+                           "leap_platform"}) {
     const std::string path = std::string(TVMPC_SOURCE_DIR) + "/configs/scenarios/" + name + ".yaml";
     EXPECT_NO_THROW(LoadScenarioFile(path)) << path;
   }

@@ -1,0 +1,47 @@
+# Paper scenario: the leap onto a 20 cm platform pitched 10 deg (configs/terrain/leap.yaml) with
+# configs/scenarios/leap_platform.yaml; the estimator without the flat-ground foot height (the
+# feet end on the platform).
+#   deploy/launch sim_leap --lockstep --summary out/leap.json --record out/leap.jsonl
+name: sim_leap
+description: full stack with the leap platform (configs/terrain/leap.yaml), leap_platform scenario
+robot: mc
+dds_profile: configs/dds/loopback.xml
+domain: auto
+time_mode: realtime
+stop_grace_s: 5
+heartbeat_timeout_s: 30
+processes:
+  - name: sim_bridge
+    executable: sim_bridge/tvmpc_sim_bridge
+    config: configs/sim_bridge.yaml
+    args: [--terrain, "{repo}/configs/terrain/leap.yaml"]
+    lockstep_args: [--lockstep]
+  - name: state_estimator
+    executable: services/state_estimator/tvmpc_state_estimator
+    config: configs/state_estimator_slope.yaml
+    lockstep_args: [--lockstep]
+    after: sim_bridge
+  - name: mpc_planner
+    executable: services/mpc_planner/tvmpc_mpc_planner
+    config: configs/mpc_planner.yaml
+    lockstep_args: [--lockstep]
+    after: state_estimator
+  - name: wbc
+    executable: services/wbc/tvmpc_wbc_service
+    config: configs/wbc_with_planner.yaml
+    lockstep_args: [--lockstep]
+    after: [state_estimator, mpc_planner]
+  - name: recorder
+    executable: services/recorder/tvmpc_recorder
+    record_arg: --output
+    after: sim_bridge
+    required: false
+  - name: commander
+    executable: services/commander/tvmpc_commander
+    config: configs/commander.yaml
+    args: [--scenario, "{repo}/configs/scenarios/leap_platform.yaml"]
+    lockstep_args: [--lockstep]
+    after: [wbc, mpc_planner, state_estimator, sim_bridge]
+    scenario_arg: --scenario
+    summary_arg: --summary
+    terminal: true
