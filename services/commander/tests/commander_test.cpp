@@ -271,6 +271,27 @@ TEST(RunMetrics, DiagnosticsAndPlansInSummary) {
   EXPECT_EQ(json["mpc"]["solve_time_us"]["count"], 100);
 }
 
+TEST(RunMetrics, HeightAboveTerrainPlanes) {
+  Scenario s = Load(kWalk);
+  EXPECT_DOUBLE_EQ(HeightAboveTerrain(s, {3.0, 1.0, 0.29}), 0.29);  // no terrain: z
+  // 15 deg slope descending along +x: at x = 1 the surface is at -tan(15 deg).
+  s.terrain = TerrainSpec{};
+  s.terrain->kind = TerrainKind::kSlope;
+  s.terrain->planes.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(std::sin(0.2618), 0, std::cos(0.2618)), 0.8});
+  EXPECT_NEAR(HeightAboveTerrain(s, {1.0, 0.0, 0.0}), std::tan(0.2618), 1e-9);
+  // V valley (upper envelope of two planes rising at 20 deg to either side of y = 0).
+  s.terrain->kind = TerrainKind::kV;
+  s.terrain->planes = {{Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -std::sin(0.349), std::cos(0.349)), 0.8},
+                       {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, std::sin(0.349), std::cos(0.349)), 0.8}};
+  EXPECT_NEAR(HeightAboveTerrain(s, {0.0, 0.5, 0.5}), 0.5 - 0.5 * std::tan(0.349), 1e-9);
+  EXPECT_NEAR(HeightAboveTerrain(s, {0.0, -0.5, 0.5}), 0.5 - 0.5 * std::tan(0.349), 1e-9);
+  // Leap/steps: judged against the lowest plane (floor), not the platform.
+  s.terrain->kind = TerrainKind::kLeap;
+  s.terrain->planes = {{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.8},
+                       {Eigen::Vector3d(1, 0, 0.2), Eigen::Vector3d::UnitZ(), 0.8}};
+  EXPECT_NEAR(HeightAboveTerrain(s, {1.0, 0.0, 0.45}), 0.45, 1e-12);
+}
+
 TEST(Messages, HighCmdCarriesTheCommand) {
   HighCommand c;
   c.sequence = 7;
