@@ -35,7 +35,10 @@ struct KalmanParams {
 
 struct LegMeasurement {
   std::array<Eigen::Vector3d, 4> p_B_foot{};   // foot point in trunk frame [m]
-  std::array<Eigen::Vector3d, 4> v_B_foot{};   // ω_B × p_B_foot + J q̇, in trunk frame [m/s]
+  // Velocity, relative to the trunk, of the point that is at rest while the foot is in stance: the
+  // shank's point at the bottom of the contact sphere (ω_B × p_B_contact + J_contact q̇, trunk frame)
+  // [m/s]. The sphere centre itself rolls forward by ω_shank × r n (≈ 0.05 m/s in a 0.6 m/s trot).
+  std::array<Eigen::Vector3d, 4> v_B_foot{};
   std::array<double, 4> trust{};               // contact trust per leg 0..1
 };
 

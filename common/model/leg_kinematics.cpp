@@ -68,9 +68,11 @@ IkStatus ClosedFormLegIk(const LegGeometry& g, const Eigen::Vector3d& p, Eigen::
   return status;
 }
 
-ModelStatus LegKinematicsHip(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
-                             Eigen::Vector3d* p_H_foot, Eigen::Matrix3d* J_H_foot) {
-  if (leg < 0 || leg >= kNumLegs) return ModelStatus::kBadIndex;
+namespace {
+
+// Foot point, its Jacobian and the shank's angular-velocity Jacobian (joint axes), all in H.
+void LegChainHip(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg, Eigen::Vector3d* p_H_foot,
+                 Eigen::Matrix3d* J_H_foot, Eigen::Matrix3d* Jw_H) {
   const LegModel& lm = model.legs[leg];
   // Pose of each joint frame (after its rotation) in H; the ab/ad frame is H rotated by q1.
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -94,6 +96,15 @@ ModelStatus LegKinematicsHip(const RobotModel& model, int leg, const Eigen::Vect
       J_H_foot->col(k) = axes_H.col(k).cross(p - origins_H.col(k));
     }
   }
+  if (Jw_H != nullptr) *Jw_H = axes_H;
+}
+
+}  // namespace
+
+ModelStatus LegKinematicsHip(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
+                             Eigen::Vector3d* p_H_foot, Eigen::Matrix3d* J_H_foot) {
+  if (leg < 0 || leg >= kNumLegs) return ModelStatus::kBadIndex;
+  LegChainHip(model, leg, q_leg, p_H_foot, J_H_foot, nullptr);
   return ModelStatus::kOk;
 }
 
@@ -106,6 +117,33 @@ ModelStatus LegKinematicsBody(const RobotModel& model, int leg, const Eigen::Vec
   const LegModel& lm = model.legs[leg];
   if (p_B_foot != nullptr) *p_B_foot = lm.p_trunk_hip + lm.R_trunk_hip * p_H;
   if (J_B_foot != nullptr) *J_B_foot = lm.R_trunk_hip * J_H;
+  return ModelStatus::kOk;
+}
+
+ModelStatus LegShankAngularJacobianBody(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
+                                        Eigen::Matrix3d* Jw_B) {
+  if (leg < 0 || leg >= kNumLegs) return ModelStatus::kBadIndex;
+  Eigen::Matrix3d Jw_H;
+  LegChainHip(model, leg, q_leg, nullptr, nullptr, &Jw_H);
+  *Jw_B = model.legs[leg].R_trunk_hip * Jw_H;
+  return ModelStatus::kOk;
+}
+
+ModelStatus LegContactPointBody(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
+                                const Eigen::Vector3d& n_B, Eigen::Vector3d* p_B_contact,
+                                Eigen::Matrix3d* J_B_contact) {
+  if (leg < 0 || leg >= kNumLegs) return ModelStatus::kBadIndex;
+  Eigen::Vector3d p_H;
+  Eigen::Matrix3d J_H, Jw_H;
+  LegChainHip(model, leg, q_leg, &p_H, &J_H, &Jw_H);
+  const LegModel& lm = model.legs[leg];
+  const Eigen::Vector3d d_B = -model.foot_radius_m * n_B;  // sphere centre -> contact point
+  if (p_B_contact != nullptr) *p_B_contact = lm.p_trunk_hip + lm.R_trunk_hip * p_H + d_B;
+  if (J_B_contact != nullptr) {
+    const Eigen::Matrix3d Jw_B = lm.R_trunk_hip * Jw_H;
+    const Eigen::Matrix3d J_B = lm.R_trunk_hip * J_H;
+    for (int k = 0; k < kJointsPerLeg; ++k) J_B_contact->col(k) = J_B.col(k) + Jw_B.col(k).cross(d_B);
+  }
   return ModelStatus::kOk;
 }
 

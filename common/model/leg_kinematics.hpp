@@ -39,4 +39,16 @@ ModelStatus LegKinematicsHip(const RobotModel& model, int leg, const Eigen::Vect
 ModelStatus LegKinematicsBody(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
                               Eigen::Vector3d* p_B_foot, Eigen::Matrix3d* J_B_foot);
 
+// Angular-velocity Jacobian of the leg's shank relative to the trunk (column k: axis of joint k),
+// in B: omega_shank_B = omega_trunk_B + Jw_B * dq_leg.
+ModelStatus LegShankAngularJacobianBody(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
+                                        Eigen::Matrix3d* Jw_B);
+// The shank's material point at the bottom of the contact sphere (centre - foot_radius * n_B, with
+// n_B the unit ground normal in B) and the Jacobian of its velocity relative to the trunk, in B.
+// A foot that rolls without slipping has zero velocity at this point, while its sphere centre
+// moves by omega_shank x (radius n): use it, not the centre, for leg odometry.
+ModelStatus LegContactPointBody(const RobotModel& model, int leg, const Eigen::Vector3d& q_leg,
+                                const Eigen::Vector3d& n_B, Eigen::Vector3d* p_B_contact,
+                                Eigen::Matrix3d* J_B_contact);
+
 }  // namespace tvmpc::model

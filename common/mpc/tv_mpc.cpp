@@ -30,6 +30,13 @@ bool ValidSchedule(const HorizonSchedule& s, int horizon) {
 
 }  // namespace
 
+State ShiftOrigin(const State& x, const Eigen::Vector3d& origin_world, double mass_kg) {
+  State y = x;
+  y.segment<3>(kPos) -= origin_world;
+  y.segment<3>(kMom) -= mass_kg * origin_world.cross(Eigen::Vector3d(x.segment<3>(kVel)));
+  return y;
+}
+
 void NormalizeQuaternionInto(const Eigen::Vector4d& hemisphere, State* x) {
   Eigen::Vector4d q = x->segment<4>(kQuat);
   const double norm = q.norm();
@@ -50,6 +57,7 @@ TvMpc::TvMpc(const TvMpcConfig& config)
   result_.y.setZero(max_m);
   workspace_ = std::make_unique<CondensedQpWorkspace>();
   for (auto& s : workspace_->bd) s.resize(kStateSize, kInputSize);
+  local_schedule_ = std::make_unique<HorizonSchedule>();
 }
 
 qp::Problem* TvMpc::ProblemFor(int n, int m) {
@@ -93,15 +101,15 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
       return finish(PlannerStatus::kInvalidInput);
     }
   }
-  const State x0 = MakeState(config_.body, meas.position_world, meas.velocity_world,
-                             meas.orientation.normalized(), meas.omega_world);
+  const State x0_world = MakeState(config_.body, meas.position_world, meas.velocity_world,
+                                   meas.orientation.normalized(), meas.omega_world);
 
   // Linearization points (eq. 19): previous prediction shifted by one step, heuristic tail;
   // heuristic on restart.
   last_restarted_ = input.restart || !has_previous_;
   for (int n = 0; n <= N; ++n) {
     x_lin_[n] = (last_restarted_ || n == N) ? input.heuristic[n] : previous_prediction_[n + 1];
-    NormalizeQuaternionInto(n == 0 ? Eigen::Vector4d(x0.segment<4>(kQuat))
+    NormalizeQuaternionInto(n == 0 ? Eigen::Vector4d(x0_world.segment<4>(kQuat))
                                    : Eigen::Vector4d(x_lin_[n - 1].segment<4>(kQuat)),
                             &x_lin_[n]);
   }
@@ -117,13 +125,31 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
     }
   }
 
+  // The QP is built in the world frame translated to the measured CoM: the dynamics are translation
+  // invariant, but the cost on L2 is not — about a far-away origin an L2 error is dominated by
+  // m (r × v) terms whose lever arm grows with the distance walked, which couples velocity errors into
+  // vertical motion (the trunk rose steadily in a forward trot). About the CoM the L2 weight acts on
+  // the spin angular momentum, as at the start of a walk.
+  const Eigen::Vector3d origin = meas.position_world;
+  const double m = config_.body.mass_kg;
+  const State x0 = ShiftOrigin(x0_world, origin, m);
+  for (int n = 0; n <= N; ++n) {
+    x_lin_local_[n] = ShiftOrigin(x_lin_[n], origin, m);
+    x_ref_local_[n] = ShiftOrigin(x_ref_[n], origin, m);
+  }
+  HorizonSchedule& schedule = *local_schedule_;
+  schedule = input.schedule;
+  for (int k = 0; k < N; ++k) {
+    for (auto& p : schedule.foot_position_world[k]) p -= origin;
+  }
+
   int n_vars = 0;
   int n_rows = 0;
-  CondensedQpSize(input.schedule, &n_vars, &n_rows);
+  CondensedQpSize(schedule, &n_vars, &n_rows);
   qp::Problem* problem = ProblemFor(n_vars, n_rows);
   last_problem_ = problem;
-  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, input.schedule, x0,
-                        x_lin_.data(), x_ref_.data(), workspace_.get(), problem)) {
+  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, schedule, x0,
+                        x_lin_local_.data(), x_ref_local_.data(), workspace_.get(), problem)) {
     has_previous_ = false;
     return finish(PlannerStatus::kInvalidInput);
   }
@@ -133,9 +159,12 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
     has_previous_ = false;
     return finish(PlannerStatus::kQpFailed);
   }
-  RolloutCondensed(input.schedule, *workspace_, x0, result_.x.head(n_vars), output->forces.data(),
+  RolloutCondensed(schedule, *workspace_, x0, result_.x.head(n_vars), output->forces.data(),
                    output->predicted.data());
-  for (int n = 0; n <= N; ++n) previous_prediction_[n] = output->predicted[n];
+  for (int n = 0; n <= N; ++n) {
+    output->predicted[n] = ShiftOrigin(output->predicted[n], -origin, m);
+    previous_prediction_[n] = output->predicted[n];
+  }
   has_previous_ = true;
   return finish(PlannerStatus::kOk);
 }

@@ -76,7 +76,15 @@ class TvMpc final : public Planner {
   std::array<State, kMaxHorizon + 1> previous_prediction_{};
   std::array<State, kMaxHorizon + 1> x_lin_{};
   std::array<State, kMaxHorizon + 1> x_ref_{};
+  // The same and the schedule in the frame of the QP: world axes, origin at the measured CoM.
+  std::array<State, kMaxHorizon + 1> x_lin_local_{};
+  std::array<State, kMaxHorizon + 1> x_ref_local_{};
+  std::unique_ptr<HorizonSchedule> local_schedule_;
 };
+
+// The state with its position and angular momentum expressed about `origin_world` instead of the
+// world origin (r − o, L2 − m o × ṙ); ShiftOrigin(x, −o, m) undoes it.
+State ShiftOrigin(const State& x, const Eigen::Vector3d& origin_world, double mass_kg);
 
 // Writes the QP of the last Update as JSON (qp::WriteProblemJson format) for the planner service's
 // --dump-qp. Setup/diagnostic path, not real time: allocates, and throws std::runtime_error naming

@@ -53,14 +53,18 @@ void EstimatorCore::Step(const EstimatorInputs& in, BodyEstimate* out) {
     }
   }
 
+  // Ground normal in the trunk frame, for the rolling contact point of each foot.
+  const Eigen::Vector3d n_B = orient.R_WB.transpose() * plane_fit_.plane().normal;
   for (int leg = 0; leg < 4; ++leg) {
     const Eigen::Vector3d q_leg(in.q[3 * leg], in.q[3 * leg + 1], in.q[3 * leg + 2]);
     const Eigen::Vector3d dq_leg(in.dq[3 * leg], in.dq[3 * leg + 1], in.dq[3 * leg + 2]);
-    Eigen::Vector3d p_B;
-    Eigen::Matrix3d J_B;
+    Eigen::Vector3d p_B, p_B_contact;
+    Eigen::Matrix3d J_B, J_B_contact;
     model::LegKinematicsBody(model_, leg, q_leg, &p_B, &J_B);
+    model::LegContactPointBody(model_, leg, q_leg, n_B, &p_B_contact, &J_B_contact);
     legs_.p_B_foot[leg] = p_B;
-    legs_.v_B_foot[leg] = orient.omega_B.cross(p_B) + J_B * dq_leg;
+    legs_.v_B_foot[leg] = orient.omega_B.cross(p_B_contact) + J_B_contact * dq_leg;
+    v_B_centre_[leg] = orient.omega_B.cross(p_B) + J_B * dq_leg;
     legs_.trust[leg] = trust[leg];
   }
 
@@ -89,7 +93,7 @@ void EstimatorCore::Step(const EstimatorInputs& in, BodyEstimate* out) {
   const Eigen::Vector3d n = plane_fit_.plane().normal;
   for (int leg = 0; leg < 4; ++leg) {
     e.foot_position_W[leg] = e.position_W + orient.R_WB * legs_.p_B_foot[leg];
-    e.foot_velocity_W[leg] = e.velocity_W + orient.R_WB * legs_.v_B_foot[leg];
+    e.foot_velocity_W[leg] = e.velocity_W + orient.R_WB * v_B_centre_[leg];
     e.contact[leg] = trust[leg];
     if (trust[leg] >= config_.stance_trust_threshold) {
       plane_fit_.AddStancePoint(leg, e.foot_position_W[leg] - model_.foot_radius_m * n);

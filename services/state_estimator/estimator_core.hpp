@@ -77,6 +77,7 @@ class EstimatorCore {
   estimation::LegKalmanFilter filter_;
   estimation::PlaneFit plane_fit_;
   estimation::LegMeasurement legs_;
+  std::array<Eigen::Vector3d, 4> v_B_centre_{};  // sphere-centre velocities relative to the trunk, B
   BodyEstimate last_;
   bool started_ = false;
   uint64_t last_stamp_ns_ = 0;

@@ -122,6 +122,53 @@ TEST_F(KinematicsTest, WorldFootPositionsAgreeWithLegKinematics) {
   }
 }
 
+// The shank's angular Jacobian against central differences of its FK rotation, and the rolling-contact
+// point's Jacobian against central differences of a shank-fixed point (seeded, 1e-8 tolerance).
+TEST_F(KinematicsTest, ShankAngularAndContactPointJacobiansMatchCentralDifferences) {
+  RandomState rs(16);
+  const double h = 1e-6;
+  double worst_w = 0.0, worst_c = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const int leg = i % kNumLegs;
+    const ConfigVector q = rs.Config();
+    const Eigen::Vector3d q_leg = q.segment<3>(kQJoints + 3 * leg);
+    const int shank = BodyIndex(leg, 2);
+    auto shank_rotation_B = [&](const ConfigVector& qq) {
+      ForwardKinematics(model_, data_, qq);
+      return Eigen::Matrix3d(data_.R_W_body[0].transpose() * data_.R_W_body[shank]);
+    };
+    const Eigen::Matrix3d R0 = shank_rotation_B(q);
+    const Eigen::Vector3d n_B = Eigen::Vector3d(rs.uniform(rs.rng), rs.uniform(rs.rng), 1.0).normalized();
+    Eigen::Matrix3d Jw, Jc;
+    Eigen::Vector3d p_c, p_centre;
+    ASSERT_EQ(LegShankAngularJacobianBody(model_, leg, q_leg, &Jw), ModelStatus::kOk);
+    ASSERT_EQ(LegContactPointBody(model_, leg, q_leg, n_B, &p_c, &Jc), ModelStatus::kOk);
+    LegKinematicsBody(model_, leg, q_leg, &p_centre, nullptr);
+    EXPECT_LT((p_c - (p_centre - model_.foot_radius_m * n_B)).norm(), 1e-14);
+    const Eigen::Vector3d d_shank = R0.transpose() * (p_c - p_centre);  // fixed in the shank
+    for (int k = 0; k < 3; ++k) {
+      ConfigVector qp = q, qm = q;
+      qp(kQJoints + 3 * leg + k) += h;
+      qm(kQJoints + 3 * leg + k) -= h;
+      const Eigen::Matrix3d Rp = shank_rotation_B(qp), Rm = shank_rotation_B(qm);
+      const Eigen::Matrix3d W = (Rp - Rm) / (2 * h) * R0.transpose();  // [omega]x per unit rate
+      const Eigen::Vector3d w(W(2, 1), W(0, 2), W(1, 0));
+      worst_w = std::max(worst_w, (w - Jw.col(k)).cwiseAbs().maxCoeff());
+      Eigen::Vector3d pp, pm;
+      LegKinematicsBody(model_, leg, qp.segment<3>(kQJoints + 3 * leg), &pp, nullptr);
+      LegKinematicsBody(model_, leg, qm.segment<3>(kQJoints + 3 * leg), &pm, nullptr);
+      const Eigen::Vector3d xp = pp + Rp * d_shank, xm = pm + Rm * d_shank;
+      worst_c = std::max(worst_c, ((xp - xm) / (2 * h) - Jc.col(k)).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst_w, 1e-8);
+  EXPECT_LT(worst_c, 1e-8);
+  Eigen::Matrix3d J;
+  EXPECT_EQ(LegShankAngularJacobianBody(model_, 4, Eigen::Vector3d::Zero(), &J), ModelStatus::kBadIndex);
+  EXPECT_EQ(LegContactPointBody(model_, -1, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), nullptr, &J),
+            ModelStatus::kBadIndex);
+}
+
 TEST_F(KinematicsTest, FootJacobiansMatchCentralDifferences) {
   RandomState rs(15);
   const double h = 1e-6;

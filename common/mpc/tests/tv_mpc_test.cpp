@@ -1,6 +1,7 @@
 // The iteration rule of TvMpc (eq. 19), the reference_blend option, restarts and input rejection.
 #include "common/mpc/tv_mpc.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -70,6 +71,54 @@ TEST(TvMpc, ReferenceBlendOneTracksTheHeuristic) {
     EXPECT_LT((mpc.reference()[n] - h).norm(), 1e-12) << n;
   }
   EXPECT_GT((mpc.reference()[2] - mpc.linearization()[2]).norm(), 1e-6);  // not the paper's rule
+}
+
+// Moving the whole problem (body, footholds, heuristic) by a constant offset moves the plan and changes
+// no force: the QP is built about the measured CoM, so the cost on L2 does not grow with the distance
+// from the world origin (it did: the trunk rose steadily in a forward trot in Simbody). Two iterations,
+// so that the shifted previous prediction is covered too.
+TEST(TvMpc, PlanIsInvariantUnderTranslatingTheWholeProblem) {
+  TvMpcConfig config;
+  const double m = config.body.mass_kg;
+  const Eigen::Vector3d offset(3.0, -2.0, 0.5);
+  TvMpc here(config), there(config);
+  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.5, 0.1, 0), 0.5);
+  PlannerInput input;
+  PlannerOutput out_here, out_there;
+  for (int step = 0; step < 2; ++step) {
+    driver.Prepare(step, &input);
+    PlannerInput moved = input;
+    moved.measured.position_world += offset;
+    for (int k = 0; k < config.horizon; ++k) {
+      for (auto& p : moved.schedule.foot_position_world[k]) p += offset;
+    }
+    for (int n = 0; n <= config.horizon; ++n) moved.heuristic[n] = ShiftOrigin(input.heuristic[n], -offset, m);
+    ASSERT_EQ(here.Update(input, &out_here), PlannerStatus::kOk);
+    ASSERT_EQ(there.Update(moved, &out_there), PlannerStatus::kOk);
+    double worst_force = 0.0, worst_state = 0.0;
+    for (int k = 0; k < config.horizon; ++k) {
+      worst_force = std::max(worst_force, (out_here.forces[k] - out_there.forces[k]).cwiseAbs().maxCoeff());
+    }
+    for (int n = 0; n <= config.horizon; ++n) {
+      const State back = ShiftOrigin(out_there.predicted[n], offset, m);
+      worst_state = std::max(worst_state, (back - out_here.predicted[n]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst_force, 1e-6) << "step " << step;  // forces of tens of N
+    EXPECT_LT(worst_state, 1e-9) << "step " << step;
+    driver.Advance(input, out_here);
+  }
+}
+
+TEST(TvMpc, ShiftOriginRoundTripsAndMovesTheMomentumReferencePoint) {
+  State x;
+  x << 1.0, 2.0, 0.3, 0.5, -0.2, 0.1, 0.4, -0.7, 2.0, 1, 0, 0, 0;
+  const Eigen::Vector3d o(0.5, -1.0, 0.2);
+  const State y = ShiftOrigin(x, o, 9.0);
+  EXPECT_LT((y.segment<3>(kPos) - (x.segment<3>(kPos) - o)).norm(), 1e-15);
+  // L about o = L about 0 − m o × v.
+  const Eigen::Vector3d v = x.segment<3>(kVel);
+  EXPECT_LT((y.segment<3>(kMom) - (x.segment<3>(kMom) - 9.0 * o.cross(v))).norm(), 1e-14);
+  EXPECT_LT((ShiftOrigin(y, -o, 9.0) - x).norm(), 1e-14);
 }
 
 TEST(TvMpc, RejectsInvalidInputWithoutThrowing) {
