@@ -36,6 +36,21 @@ Eigen::Vector3d ComputeFoothold(const FootstepParams& params, int leg, const Bod
   return ProjectOntoPlane(plane, p);
 }
 
+std::array<Eigen::Vector3d, kNumLegs> LandingFootholds(const FootstepParams& params, const Eigen::Vector3d& position,
+                                                      const Eigen::Quaterniond& orientation,
+                                                      const TerrainPlane& plane) {
+  std::array<Eigen::Vector3d, kNumLegs> footholds{};
+  const Eigen::Vector3d n = plane.normal_world.normalized();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto l = static_cast<size_t>(leg);
+    const double outward = leg % 2 == 0 ? -1.0 : 1.0;  // right legs (FR, HR) at −y
+    const Eigen::Vector3d hip =
+        position + orientation * (params.hip_offsets_body[l] + Eigen::Vector3d(0, outward * params.lateral_offset_m, 0));
+    footholds[l] = hip - n * DistanceAbovePlane(plane, hip);
+  }
+  return footholds;
+}
+
 bool BuildHorizonSchedule(const GaitScheduler& scheduler, const FootstepParams& params,
                           const ScheduleRequest& request, mpc::HorizonSchedule* schedule, FootPlan* plan) {
   if (request.horizon < 2 || request.horizon > mpc::kMaxHorizon || !(request.dt_s > 0.0)) return false;
@@ -67,12 +82,20 @@ bool BuildHorizonSchedule(const GaitScheduler& scheduler, const FootstepParams& 
     }
     plan->next_lift_off_s[l] = lift_off;
     plan->next_touchdown_s[l] = touchdown;
-    plan->next_foothold[l] = std::isfinite(touchdown)
-                                 ? ComputeFoothold(params, leg, request.body, touchdown - now, next_stance, plane)
-                                 : request.foot_position_world[l];
+    const LandingOverride& landing = request.landing;
+    auto lands = [&](double t_td) { return landing.active && t_td >= landing.land_time_s - 0.5 * request.dt_s; };
+    if (!std::isfinite(touchdown)) {
+      plan->next_foothold[l] = request.foot_position_world[l];
+    } else if (lands(touchdown)) {
+      plan->next_foothold[l] = landing.footholds[l];
+    } else {
+      plan->next_foothold[l] = ComputeFoothold(params, leg, request.body, touchdown - now, next_stance, plane);
+    }
 
     Eigen::Vector3d foot = request.foot_position_world[l];
     bool previous_contact = now_timing.in_stance;
+    const TerrainPlane* surface = &plane;  // the plane under the foot at step n
+    Eigen::Matrix3d r_surface = r_pl;
     for (int n = 0; n < n_steps; ++n) {
       const auto s = static_cast<size_t>(n);
       const double t_mid = now + (n + 0.5) * request.dt_s;
@@ -80,13 +103,21 @@ bool BuildHorizonSchedule(const GaitScheduler& scheduler, const FootstepParams& 
       if (contact && !previous_contact) {
         const LegTiming at = scheduler.Timing(leg, t_mid);
         const double t_td = t_mid - at.elapsed_s;
-        foot = ComputeFoothold(params, leg, request.body, t_td - now, at.stance_duration_s, plane);
+        if (lands(t_td)) {
+          foot = landing.footholds[l];
+          if (surface != &landing.plane) {
+            surface = &landing.plane;
+            r_surface = PlaneRotation(landing.plane.normal_world);
+          }
+        } else {
+          foot = ComputeFoothold(params, leg, request.body, t_td - now, at.stance_duration_s, *surface);
+        }
       }
       previous_contact = contact;
       schedule->in_contact[s][l] = contact;
       schedule->foot_position_world[s][l] = foot;
-      schedule->plane_rotation[s][l] = r_pl;
-      schedule->mu[s][l] = plane.mu;
+      schedule->plane_rotation[s][l] = r_surface;
+      schedule->mu[s][l] = surface->mu;
       schedule->fz_max_n[s][l] = request.fz_max_n;
     }
   }

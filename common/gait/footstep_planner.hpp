@@ -42,6 +42,22 @@ struct BodyMotion {
 Eigen::Vector3d ComputeFoothold(const FootstepParams& params, int leg, const BodyMotion& body,
                                 double time_to_touchdown_s, double stance_duration_s, const TerrainPlane& plane);
 
+// A leap's landing: touchdowns at or after land_time_s (within half an MPC step) use these footholds and this
+// plane (its R_pl and mu) instead of the heuristic and the leg's current plane — the robot lands where the leap
+// goes, on the surface under the target, not under its take-off position.
+struct LandingOverride {
+  bool active = false;
+  double land_time_s = 0;  // absolute controller time
+  TerrainPlane plane;
+  std::array<Eigen::Vector3d, kNumLegs> footholds{};
+};
+
+// Landing footholds for a body at `position` / `orientation` (the leap target): each leg's hip (params.hip_offsets
+// + the lateral offset, rotated by the orientation) projected along the plane normal onto `plane`.
+std::array<Eigen::Vector3d, kNumLegs> LandingFootholds(const FootstepParams& params, const Eigen::Vector3d& position,
+                                                      const Eigen::Quaterniond& orientation,
+                                                      const TerrainPlane& plane);
+
 struct ScheduleRequest {
   double now_s = 0;     // controller time of horizon step 0
   int horizon = 10;     // N, 2..mpc::kMaxHorizon
@@ -50,6 +66,7 @@ struct ScheduleRequest {
   std::array<Eigen::Vector3d, kNumLegs> foot_position_world{};  // measured feet (stance feet stay there)
   std::array<TerrainPlane, kNumLegs> planes{};                  // plane under each foot (its mu is used)
   double fz_max_n = 120;
+  LandingOverride landing;  // inactive unless a leap is running
 };
 
 // Per-leg timing and the next touchdown, for the plan message, the swing trajectories and the WBC.
@@ -64,7 +81,7 @@ struct FootPlan {
 // Fill the contact schedule (contact in step n = contact at the middle of step n), the foot positions (a foot in
 // stance since now stays at its measured position; after a touchdown in the horizon it is at that touchdown's
 // foothold; during a swing it keeps its last stance position, unused because its force is zero), R_pl, mu and
-// f_z,max per step. Returns false (outputs untouched) if the horizon or dt is out of range. No allocation.
+// f_z,max per step; a leap's landing touchdowns follow request.landing. Returns false (outputs untouched) if the horizon or dt is out of range. No allocation.
 bool BuildHorizonSchedule(const GaitScheduler& scheduler, const FootstepParams& params,
                           const ScheduleRequest& request, mpc::HorizonSchedule* schedule, FootPlan* plan);
 

@@ -104,6 +104,17 @@ TerrainInput FromMsg(const msg::Terrain& m, double default_mu) {
     out.normal_world = n.normalized();
     out.mu = p.mu > 0 ? p.mu : default_mu;
   }
+  t.num_planes = m.num_planes;
+  for (int i = 0; i < m.num_planes; ++i) {
+    const msg::TerrainPlane& p = m.planes[i];
+    gait::TerrainPlane& out = t.planes[static_cast<size_t>(i)];
+    out.point_world = Vec3(p.point);
+    out.normal_world = Vec3(p.normal).normalized();
+    out.mu = p.mu > 0 ? p.mu : default_mu;
+  }
+  msg::TerrainKind kind = msg::TerrainKind::kFlat;
+  msg::FromU8(m.kind, &kind);
+  t.planes_by_foot = kind == msg::TerrainKind::kSteps || kind == msg::TerrainKind::kLeap;
   t.valid = true;
   return t;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/mpc/convex_mpc.hpp"
 #include "common/mpc/tv_mpc.hpp"
@@ -56,10 +57,29 @@ bool PlannerCore::IsPlanTick(std::uint64_t tick) const {
   return have_planned_tick_ && tick > last_planned_tick_ + period;
 }
 
-void PlannerCore::UpdatePlanes(const Inputs& in) {
+void PlannerCore::UpdatePlanes(const Inputs& in, double now) {
   if (config_.terrain_source == TerrainSource::kKnown) {
     if (!in.terrain.valid) return;  // flat default from the constructor, or the last known terrain
-    planes_ = in.terrain.leg_planes;
+    if (!in.terrain.planes_by_foot || !have_planes_) {
+      planes_ = in.terrain.leg_planes;
+      have_planes_ = true;
+    }
+    if (in.terrain.planes_by_foot) {
+      // A foot in stance stands on the plane nearest to it; a swinging or flying foot keeps its last plane.
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (!scheduler_->InStance(leg, now)) continue;
+        const Eigen::Vector3d& foot = in.body.foot_position_world[static_cast<size_t>(leg)];
+        double best = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < in.terrain.num_planes; ++i) {
+          const gait::TerrainPlane& plane = in.terrain.planes[static_cast<size_t>(i)];
+          const double d = std::abs(gait::DistanceAbovePlane(plane, foot));
+          if (d < best) {
+            best = d;
+            planes_[static_cast<size_t>(leg)] = plane;
+          }
+        }
+      }
+    }
   } else if (in.body.plane_quality >= config_.min_plane_quality && in.body.plane_normal.norm() > 0.5) {
     const Eigen::Vector3d n = in.body.plane_normal.normalized();
     for (auto& p : planes_) {
@@ -81,6 +101,7 @@ void PlannerCore::UpdateGait(const Inputs& in, double now, Outputs* out) {
     hold_yaw_ = mpc::HeadingYaw(in.body.state.orientation);
     restart_next_ = true;
     leap_active_ = false;
+    leap_landing_.active = false;
     have_mode_ = true;
     last_mode_ = mode;
   }
@@ -104,6 +125,8 @@ void PlannerCore::UpdateGait(const Inputs& in, double now, Outputs* out) {
       leap_plan_.target_orientation = cmd.leap.target_orientation;
       leap_plan_.lift_off_s = cmd.leap.lift_off_after_s;
       leap_plan_.landing_s = cmd.leap.land_after_s;
+      leap_landing_.land_time_s = request.land_time_s;
+      StartLeapLanding(in);
       restart_next_ = true;
       requested_gait_ = gait::GaitType::kStand;
     } else {
@@ -115,6 +138,26 @@ void PlannerCore::UpdateGait(const Inputs& in, double now, Outputs* out) {
     requested_gait_ = desired;
   }
   scheduler_->Prune(now);
+}
+
+void PlannerCore::StartLeapLanding(const Inputs& in) {
+  // The landing surface: the known plane nearest below the target CoM (the leg planes when no terrain is known).
+  const gait::TerrainPlane* below = &planes_[0];
+  double best = std::numeric_limits<double>::infinity();
+  const bool known = config_.terrain_source == TerrainSource::kKnown && in.terrain.valid && in.terrain.num_planes > 0;
+  const int count = known ? in.terrain.num_planes : kNumLegs;
+  for (int i = 0; i < count; ++i) {
+    const gait::TerrainPlane& plane = known ? in.terrain.planes[static_cast<size_t>(i)] : planes_[static_cast<size_t>(i)];
+    const double d = gait::DistanceAbovePlane(plane, leap_plan_.target_position);
+    if (d > 0 && d < best) {
+      best = d;
+      below = &plane;
+    }
+  }
+  leap_landing_.plane = *below;
+  leap_landing_.footholds =
+      gait::LandingFootholds(config_.footstep, leap_plan_.target_position, leap_plan_.target_orientation, *below);
+  leap_landing_.active = true;
 }
 
 void PlannerCore::FillHeuristic(const Inputs& in, double now) {
@@ -227,7 +270,9 @@ void PlannerCore::Step(const Inputs& in, Outputs* out) {
     have_plan_ = false;
     have_mode_ = false;
     leap_active_ = false;
+    leap_landing_.active = false;
     leap_sequence_seen_ = false;
+    have_planes_ = false;
     restart_next_ = true;
   }
   have_planned_tick_ = true;
@@ -238,7 +283,7 @@ void PlannerCore::Step(const Inputs& in, Outputs* out) {
     PublishShifted(in.tick, in.body.stamp_ns, out);
     return;
   }
-  UpdatePlanes(in);
+  UpdatePlanes(in, now);
   UpdateGait(in, now, out);
 
   gait::ScheduleRequest request;
@@ -257,6 +302,8 @@ void PlannerCore::Step(const Inputs& in, Outputs* out) {
   request.foot_position_world = in.body.foot_position_world;
   request.planes = planes_;
   request.fz_max_n = config_.fz_max_n;
+  request.landing = leap_landing_;
+  request.landing.active = leap_active_ && leap_landing_.active;
   if (!gait::BuildHorizonSchedule(*scheduler_, config_.footstep, request, &planner_input_.schedule, &foot_plan_)) {
     PublishShifted(in.tick, in.body.stamp_ns, out);
     return;

@@ -75,6 +75,12 @@ struct CommandInput {
 struct TerrainInput {
   bool valid = false;  // false before the first Terrain_
   std::array<gait::TerrainPlane, kNumLegs> leg_planes{};  // plane under each leg (FR FL HR HL), with its μ
+  // Every plane of the description (Terrain_.planes[0..num_planes)), with its μ.
+  std::array<gait::TerrainPlane, kNumLegs> planes{};
+  int num_planes = 0;
+  // Surfaces of limited extent (steps, leap platform): a stance foot's plane is the description's plane it
+  // stands on (nearest to the foot), not leg_plane_index, which holds for the start only.
+  bool planes_by_foot = false;
 };
 
 struct Inputs {
@@ -132,7 +138,8 @@ class PlannerCore {
  private:
   double TimeOf(std::uint64_t tick) const { return static_cast<double>(tick) / config_.control_rate_hz; }
   void UpdateGait(const Inputs& in, double now, Outputs* out);
-  void UpdatePlanes(const Inputs& in);
+  void UpdatePlanes(const Inputs& in, double now);
+  void StartLeapLanding(const Inputs& in);
   void FillHeuristic(const Inputs& in, double now);
   bool PublishShifted(std::uint64_t tick, std::uint64_t stamp_ns, Outputs* out);
   void FillPlan(const Inputs& in, Plan* plan) const;
@@ -145,6 +152,7 @@ class PlannerCore {
   gait::FootPlan foot_plan_;
   std::array<gait::TerrainPlane, kNumLegs> planes_{};
   bool have_estimated_plane_ = false;
+  bool have_planes_ = false;  // planes_ came from a Terrain_
 
   bool have_plan_ = false;
   Plan last_plan_;
@@ -162,6 +170,7 @@ class PlannerCore {
   bool leap_sequence_seen_ = false;
   double leap_trigger_time_ = 0;
   mpc::LeapPlan leap_plan_;
+  gait::LandingOverride leap_landing_;  // footholds and plane under the leap target
   bool restart_next_ = true;
   int degraded_count_ = 0;
   int solve_count_ = 0;

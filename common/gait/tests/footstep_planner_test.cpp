@@ -132,5 +132,70 @@ TEST(HorizonSchedule, StandKeepsFeetAndRejectsBadHorizon) {
   EXPECT_FALSE(BuildHorizonSchedule(scheduler, FootstepParams{}, req, &sched, &plan));
 }
 
+// Landing footholds: each hip of the target pose projected along the plane normal onto the landing plane.
+TEST(LeapLanding, FootholdsLieOnThePlaneBelowTheTargetHips) {
+  TerrainPlane platform;
+  platform.point_world = Eigen::Vector3d(0.5, 0.0, 0.2);
+  platform.normal_world = Eigen::Vector3d(-std::sin(0.35), 0.0, std::cos(0.35));
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(-0.35, Eigen::Vector3d::UnitY()));  // body parallel to the plane
+  const Eigen::Vector3d target = platform.point_world + 0.29 * platform.normal_world;
+  FootstepParams params;
+  const auto feet = LandingFootholds(params, target, q, platform);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto l = static_cast<size_t>(leg);
+    EXPECT_NEAR(DistanceAbovePlane(platform, feet[l]), 0.0, 1e-12) << leg;
+    // Body parallel to the plane: the foot is the hip moved 0.29 m along −n, i.e. the point target + R hip.
+    const double outward = leg % 2 == 0 ? -1.0 : 1.0;
+    const Eigen::Vector3d expected =
+        platform.point_world + q * (params.hip_offsets_body[l] + Eigen::Vector3d(0, outward * params.lateral_offset_m, 0));
+    EXPECT_LT((feet[l] - expected).norm(), 1e-12) << leg;
+  }
+}
+
+// A leap's touchdown uses the landing footholds and the landing plane (R_pl, mu) from that step on; the stance
+// before lift-off keeps the measured feet on the take-off plane.
+TEST(LeapLanding, ScheduleSwitchesToTheLandingFootholdsAndPlane) {
+  GaitScheduler scheduler(kDt, GaitType::kStand);
+  LeapRequest leap;
+  leap.lift_off_time_s = 4 * kDt;
+  leap.land_time_s = 10 * kDt;
+  leap.landing_stance_s = 0.3;
+  leap.next_gait = GaitType::kStand;
+  ASSERT_TRUE(scheduler.RequestLeap(leap, 0.0));
+  ScheduleRequest req;
+  req.horizon = 16;
+  for (int leg = 0; leg < kNumLegs; ++leg) req.foot_position_world[static_cast<size_t>(leg)] = Eigen::Vector3d(0.1 * leg, 0, 0);
+  for (auto& p : req.planes) p.mu = 0.8;
+  req.landing.active = true;
+  req.landing.land_time_s = leap.land_time_s;
+  req.landing.plane.point_world = Eigen::Vector3d(0.5, 0, 0.2);
+  req.landing.plane.normal_world = Eigen::Vector3d(-0.342020, 0, 0.939693);
+  req.landing.plane.mu = 0.5;
+  for (int leg = 0; leg < kNumLegs; ++leg) req.landing.footholds[static_cast<size_t>(leg)] = Eigen::Vector3d(1.0 + leg, 2, 3);
+  mpc::HorizonSchedule sched;
+  FootPlan plan;
+  ASSERT_TRUE(BuildHorizonSchedule(scheduler, FootstepParams{}, req, &sched, &plan));
+  const Eigen::Matrix3d r_landing = PlaneRotation(req.landing.plane.normal_world);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const auto l = static_cast<size_t>(leg);
+    EXPECT_EQ(plan.next_foothold[l], req.landing.footholds[l]) << leg;
+    for (int n = 0; n < req.horizon; ++n) {
+      const auto k = static_cast<size_t>(n);
+      if (n < 4) {  // hold
+        EXPECT_TRUE(sched.in_contact[k][l]);
+        EXPECT_EQ(sched.foot_position_world[k][l], req.foot_position_world[l]);
+        EXPECT_DOUBLE_EQ(sched.mu[k][l], 0.8);
+      } else if (n < 10) {  // flight
+        EXPECT_FALSE(sched.in_contact[k][l]) << n;
+      } else {  // landed
+        EXPECT_TRUE(sched.in_contact[k][l]) << n;
+        EXPECT_EQ(sched.foot_position_world[k][l], req.landing.footholds[l]);
+        EXPECT_LT((sched.plane_rotation[k][l] - r_landing).norm(), 1e-12);
+        EXPECT_DOUBLE_EQ(sched.mu[k][l], 0.5);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tvmpc::gait

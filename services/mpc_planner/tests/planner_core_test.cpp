@@ -310,5 +310,65 @@ TEST(PlannerCore, LeapCommandSchedulesFlightAndRestarts) {
   EXPECT_FALSE(out.leap_rejected);
 }
 
+// Leap onto a tilted platform (terrain kind leap: planes chosen by the feet): the landing footholds lie on the
+// platform, the plane nearest below the target; once the feet stand on it, their planes are the platform's.
+TEST(PlannerCore, LeapLandsOnThePlaneBelowTheTargetAndFeetThenTakeItsPlane) {
+  PlannerCore core(Load(ConfigText("tv_mpc", "horizon: 20\n")));
+  gait::TerrainPlane floor, platform;
+  platform.point_world = Eigen::Vector3d(0.5, 0, 0.2);
+  platform.normal_world = Eigen::Vector3d(-0.342020, 0, 0.939693);
+  platform.mu = 0.6;
+  auto with_terrain = [&](Inputs in) {
+    in.terrain.valid = true;
+    in.terrain.planes_by_foot = true;
+    in.terrain.num_planes = 2;
+    in.terrain.planes[0] = floor;
+    in.terrain.planes[1] = platform;
+    for (auto& p : in.terrain.leg_planes) p = floor;
+    in.command.valid = true;
+    in.command.mode = CommandMode::kLeap;
+    return in;
+  };
+  auto normal_of = [](const Plan& plan, int leg) { return Eigen::Vector3d(plan.plane_rotations[static_cast<size_t>(leg)].col(2)); };
+  Outputs out;
+  Inputs in = with_terrain(StandingInputs(13));
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  for (int leg = 0; leg < 4; ++leg) {  // standing on the floor: the floor, although the platform plane is near
+    EXPECT_NEAR((normal_of(out.plan, leg) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12) << leg;
+  }
+  in = with_terrain(StandingInputs(26));
+  in.command.sequence = 2;
+  in.command.leap.trigger = true;
+  in.command.leap.lift_off_after_s = 0.104;
+  in.command.leap.land_after_s = 0.364;
+  const Eigen::Vector3d target = platform.point_world + 0.29 * platform.normal_world;
+  in.command.leap.target_position = target;
+  in.command.leap.target_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-0.349066, Eigen::Vector3d::UnitY()));
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  ASSERT_FALSE(out.leap_rejected);
+  std::array<Eigen::Vector3d, 4> landing{};
+  for (int leg = 0; leg < 4; ++leg) {
+    landing[static_cast<size_t>(leg)] = out.plan.footholds[static_cast<size_t>(leg)];
+    EXPECT_NEAR(gait::DistanceAbovePlane(platform, landing[static_cast<size_t>(leg)]), 0.0, 1e-9) << leg;
+  }
+  EXPECT_GT(landing[2].x(), 0.25) << "hind feet land on the platform, past its front edge";
+  // After the landing (0.416 s) the feet stand on the platform: their planes follow.
+  in = with_terrain(StandingInputs(260));
+  in.command.sequence = 2;
+  in.command.leap = Inputs{}.command.leap;
+  in.body.state.position_world = target;
+  in.body.state.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-0.349066, Eigen::Vector3d::UnitY()));
+  for (int leg = 0; leg < 4; ++leg) {
+    in.body.foot_position_world[static_cast<size_t>(leg)] = landing[static_cast<size_t>(leg)] + 0.02 * platform.normal_world;
+  }
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  for (int leg = 0; leg < 4; ++leg) {
+    EXPECT_NEAR((normal_of(out.plan, leg) - platform.normal_world).norm(), 0, 1e-6) << leg;
+  }
+}
+
 }  // namespace
 }  // namespace tvmpc::planner
