@@ -61,8 +61,11 @@ bool LegKalmanFilter::Step(double dt, const Eigen::Vector3d& accel_W, const Eige
     const double suspect = 1.0 + (1.0 - trust) * params_.high_suspect_number;
     Q_.diagonal().segment<3>(6 + 3 * leg).setConstant(dt * params_.process_noise_foot * suspect);
     R_.diagonal().segment<3>(3 * leg).setConstant(params_.sensor_noise_foot_position * suspect);
-    R_.diagonal().segment<3>(12 + 3 * leg).setConstant(params_.sensor_noise_foot_velocity * suspect);
-    R_(24 + leg, 24 + leg) = params_.use_foot_height
+    // The velocity rows assume the foot at rest: a leg not believed in contact at all gives no velocity either.
+    R_.diagonal().segment<3>(12 + 3 * leg).setConstant(trust > 0.0 ? params_.sensor_noise_foot_velocity * suspect : 1e8);
+    // Nor about the ground: with the foot-height row at "suspect" noise, four flying feet would pull the trunk
+    // towards the ground through the kinematics.
+    R_(24 + leg, 24 + leg) = params_.use_foot_height && trust > 0.0
                                  ? params_.sensor_noise_foot_height * suspect
                                  : 1e8;  // effectively no information
     y_.segment<3>(3 * leg) = R_WB * legs.p_B_foot[leg];

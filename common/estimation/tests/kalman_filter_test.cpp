@@ -136,6 +136,38 @@ TEST(LegKalmanFilter, UntrustedLegsDoNotPullTheEstimate) {
   EXPECT_LT(kf.velocity().norm(), 0.05);
 }
 
+// A leap's flight: all legs untrusted, the trunk ballistic (accelerometer: gravity removed, so zero), legs folded
+// at a fixed pose. The foot-height rows must not pull the trunk down towards the ground: the estimate follows the
+// ballistic truth. (With those rows at "suspect" noise it fell 12 cm behind in 0.3 s.)
+TEST(LegKalmanFilter, FlightWithoutContactFollowsTheBallisticTrunk) {
+  KalmanParams params;
+  params.use_foot_height = true;
+  params.foot_radius_m = 0.02;
+  LegKalmanFilter kf(params);
+  LegMeasurement meas;
+  meas.trust = {1, 1, 1, 1};
+  const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 4; ++i) meas.p_B_foot[i] = Eigen::Vector3d(i < 2 ? 0.19 : -0.19, i % 2 ? 0.11 : -0.11, -0.27);
+  for (auto& v : meas.v_B_foot) v.setZero();
+  kf.Initialize(Eigen::Vector3d(0, 0, 0.29), R, meas);
+  for (int k = 0; k < 200; ++k) kf.Step(0.002, Eigen::Vector3d::Zero(), R, meas);  // settle in stance
+  // Lift-off at 1 m/s forward, 2 m/s up; the legs stay folded (zero velocity relative to the trunk).
+  meas.trust = {0, 0, 0, 0};
+  Eigen::Vector3d p = kf.position(), v(1.0, 0.0, 2.0);
+  const Eigen::Vector3d g(0, 0, -9.81);
+  // The filter's velocity is set by the stance phase (zero): feed the push-off as a short acceleration burst.
+  for (int k = 0; k < 20; ++k) kf.Step(0.002, v / 0.04, R, meas);
+  p = kf.position();
+  v = kf.velocity();
+  for (int k = 0; k < 150; ++k) {
+    kf.Step(0.002, g, R, meas);
+    p += 0.002 * v + 0.5 * 0.002 * 0.002 * g;
+    v += 0.002 * g;
+  }
+  EXPECT_NEAR(kf.position().z(), p.z(), 0.01);
+  EXPECT_NEAR(kf.velocity().z(), v.z(), 0.05);
+}
+
 TEST(LegKalmanFilter, RejectsBadTimeStepAndDoesNotAllocate) {
   KalmanParams params;
   LegKalmanFilter kf(params);
