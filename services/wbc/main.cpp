@@ -6,7 +6,9 @@
 // lockstep it waits, bounded, for LowState_ tick >= k). With --lockstep and planner.expected, on
 // ticks with k % mpc_period_ticks == 0 it waits up to planner.wait_timeout_s for the MpcPlan_ of
 // tick k (a timeout is logged and counted; the core then follows the old plan within its grace
-// time). LowCmd_ tick k is published with its checksum. With no BodyState_ for
+// time); it does not wait in passive or damping (the plan cannot change the output) nor, before the
+// first plan, for an estimate whose status is not ok (the planner does not plan on it). LowCmd_
+// tick k is published with its checksum. The loop time in the heartbeat excludes these waits (compute time of the tick). With no BodyState_ for
 // safety.body_state_timeout_s, the core is stepped on the newest LowState_ tick so that its
 // staleness rule applies (damping).
 // Diagnostics counters: 0 mode, 1 safety trips, 2 last safety cause, 3 refused requests,
@@ -93,13 +95,17 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
     } else if (!(have_low_state && start_ns - last_body_ns > body_timeout_ns && in.has_body_state)) {
       continue;  // nothing to do yet (no estimate has ever arrived, or it is not late yet)
     }
+    int64_t waited_ns = 0;  // time spent waiting for inputs: not part of the loop time
     if (state_reader.TakeLatest(&state_msg)) have_low_state = true;
-    if (lockstep && got_body) {  // the low_state of this tick precedes the estimate; wait if not here
+    if (lockstep && got_body && (!have_low_state || state_msg.tick < body_msg.tick)) {
+      // The low_state of this tick precedes the estimate; wait if it is not here yet.
+      const int64_t wait_start = service::MonotonicNs();
       const int64_t deadline = start_ns + 1'000'000'000;
       while ((!have_low_state || state_msg.tick < body_msg.tick) && service::MonotonicNs() < deadline &&
              !shutdown.requested()) {
         if (state_reader.WaitForData(10'000'000) && state_reader.TakeLatest(&state_msg)) have_low_state = true;
       }
+      waited_ns += service::MonotonicNs() - wait_start;
     }
     if (!have_low_state) continue;
     in.tick = got_body ? body_msg.tick : state_msg.tick;
@@ -113,10 +119,17 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
     in.new_plan = nullptr;
     bool plan_taken = plan_reader.TakeLatest(&plan_msg);
     const auto period = static_cast<uint64_t>(cfg.planner.mpc_period_ticks);
-    // No waiting once damped (latched: plans cannot change the output until a passive request).
-    if (lockstep && cfg.planner.expected && in.tick % period == 0 && core.mode() != ControlMode::kDamping &&
+    // Waits only where the plan can change the output and can come. Not in passive (zero torque whatever
+    // the plan; passive leads only to interpolations, and every due tick of those is waited for before a
+    // WBC mode can use a plan) nor in damping (latched until a passive request). Not before the first
+    // plan for an estimate that is not ok: the planner neither plans on it nor has a plan to shift.
+    const bool plan_coming = got_body && (body_msg.status == static_cast<uint32_t>(msg::BodyStatus::kOk) ||
+                                          core.counters().plans_received > 0 || plan_taken);
+    const bool plan_matters = core.mode() != ControlMode::kDamping && core.mode() != ControlMode::kPassive;
+    if (lockstep && cfg.planner.expected && in.tick % period == 0 && plan_matters && plan_coming &&
         !(plan_taken && plan_msg.tick >= in.tick)) {
-      const int64_t deadline = service::MonotonicNs() + static_cast<int64_t>(cfg.planner.wait_timeout_s * 1e9);
+      const int64_t wait_start = service::MonotonicNs();
+      const int64_t deadline = wait_start + static_cast<int64_t>(cfg.planner.wait_timeout_s * 1e9);
       while (!(plan_taken && plan_msg.tick >= in.tick) && service::MonotonicNs() < deadline && !shutdown.requested()) {
         heartbeat.Update();
         if (plan_reader.WaitForData(10'000'000) && plan_reader.TakeLatest(&plan_msg)) plan_taken = true;
@@ -125,6 +138,7 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
         ++plan_wait_timeouts;
         log.Warn("no mpc_plan for a due tick", {{"tick", in.tick}, {"waited_s", cfg.planner.wait_timeout_s}});
       }
+      waited_ns += service::MonotonicNs() - wait_start;
     }
     if (plan_taken) {
       FromMsg(plan_msg, &plan);
@@ -162,7 +176,7 @@ int Run(const service::Options& options, const WbcConfig& cfg, bool lockstep) {
     heartbeat.SetCounter(5, static_cast<int64_t>(c.late_plan_ticks));
     heartbeat.SetCounter(6, static_cast<int64_t>(c.torque_clamps));
     heartbeat.SetCounter(7, plan_wait_timeouts);
-    heartbeat.RecordLoopTime(static_cast<double>(service::MonotonicNs() - start_ns) * 1e-3);
+    heartbeat.RecordLoopTime(static_cast<double>(service::MonotonicNs() - start_ns - waited_ns) * 1e-3);
   }
   heartbeat.SetState(msg::Lifecycle::kStopping);
   heartbeat.PublishNow();

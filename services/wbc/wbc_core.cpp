@@ -50,6 +50,30 @@ WbcCore::WbcCore(const WbcConfig& config)
       fk_data_(model_) {
   q_.setZero();
   v_.setZero();
+  const double margin = config_.safety.joint_limit_margin_rad;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    joint_min_allowed_(j) = model_.joints[static_cast<size_t>(j)].lower_rad - margin;
+    joint_max_allowed_(j) = model_.joints[static_cast<size_t>(j)].upper_rad + margin;
+  }
+}
+
+void WbcCore::AllowCurrentJoints() {
+  const double margin = config_.safety.joint_limit_margin_rad;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    if (!std::isfinite(joints_.q(j))) continue;  // the non-finite rule handles it
+    joint_min_allowed_(j) = std::min(joint_min_allowed_(j), joints_.q(j) - margin);
+    joint_max_allowed_(j) = std::max(joint_max_allowed_(j), joints_.q(j) + margin);
+  }
+}
+
+void WbcCore::TightenJointAllowance() {
+  const double margin = config_.safety.joint_limit_margin_rad;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    const auto& joint = model_.joints[static_cast<size_t>(j)];
+    if (!std::isfinite(joints_.q(j))) continue;
+    joint_min_allowed_(j) = std::min(joint.lower_rad - margin, std::max(joint_min_allowed_(j), joints_.q(j) - margin));
+    joint_max_allowed_(j) = std::max(joint.upper_rad + margin, std::min(joint_max_allowed_(j), joints_.q(j) + margin));
+  }
 }
 
 bool WbcCore::UsesWbc(ControlMode m) const {
@@ -64,6 +88,7 @@ bool WbcCore::PlanFresh() const {
 }
 
 void WbcCore::StartInterpolation(const Eigen::Vector3d& target, const JointInterpolationConfig& c) {
+  AllowCurrentJoints();  // a robot lying where gravity left it may rest outside the URDF range
   interp_start_ = joints_.q;
   for (int leg = 0; leg < wbc::kNumLegs; ++leg) interp_target_.segment<3>(3 * leg) = target;
   interp_t0_ = now_s_;
@@ -129,10 +154,8 @@ void WbcCore::HandleCommand(const HighCommandInput& cmd, WbcOutputs* out) {
 SafetyCause WbcCore::CheckSafety(const WbcInputs& in, WbcOutputs* out) const {
   if (mode_ == ControlMode::kPassive || mode_ == ControlMode::kDamping) return SafetyCause::kNone;
   if (!in.joints.q.allFinite() || !in.joints.dq.allFinite()) return SafetyCause::kNonFinite;
-  const double margin = config_.safety.joint_limit_margin_rad;
   for (int j = 0; j < wbc::kNumJoints; ++j) {
-    const auto& joint = model_.joints[static_cast<size_t>(j)];
-    if (in.joints.q(j) < joint.lower_rad - margin || in.joints.q(j) > joint.upper_rad + margin) {
+    if (in.joints.q(j) < joint_min_allowed_(j) || in.joints.q(j) > joint_max_allowed_(j)) {
       out->fault_joint = j;
       out->fault_value = in.joints.q(j);
       return SafetyCause::kJointLimit;
@@ -303,7 +326,10 @@ void WbcCore::Finalize(WbcOutputs* out) {
     }
     if (std::abs(m.tau) > tau_max) clamped = true;
     m.tau = std::clamp(m.tau, -tau_max, tau_max);
-    m.q = std::clamp(m.q, joint.lower_rad, joint.upper_rad);
+    // The URDF range, widened while a joint taken over outside it moves in (no step at take-over).
+    const double margin = config_.safety.joint_limit_margin_rad;
+    m.q = std::clamp(m.q, std::min(joint.lower_rad, joint_min_allowed_(j) + margin),
+                     std::max(joint.upper_rad, joint_max_allowed_(j) - margin));
     m.kp = std::clamp(m.kp, 0.0, config_.safety.kp_max_nm_rad);
     m.kd = std::clamp(m.kd, 0.0, config_.safety.kd_max_nm_s_rad);
   }
@@ -353,6 +379,7 @@ void WbcCore::Step(const WbcInputs& in, WbcOutputs* out) {
 
   out->fault_joint = -1;
   out->fault_value = 0.0;
+  TightenJointAllowance();
   SafetyCause cause = CheckSafety(in, out);
   if (cause == SafetyCause::kNone && in.new_plan != nullptr && !PlanValid(*in.new_plan) && UsesWbc(mode_)) {
     cause = SafetyCause::kNonFinite;

@@ -63,7 +63,7 @@ enum class SafetyCause : uint8_t {
   kPlanStale,         // plan late beyond planner.grace_s, or its horizon ran out
   kNonFinite,         // NaN/inf in joints, body state or plan
   kTiltLimit,         // roll/pitch beyond safety.max_tilt_rad (not in leap)
-  kJointLimit,        // a joint outside its URDF range by more than the margin
+  kJointLimit,        // a joint outside its allowed range (URDF range + margin; see docs/wbc.md §4)
   kControllerFailed,  // WholeBodyController status not ok
 };
 inline constexpr int kNumSafetyCauses = 8;
@@ -135,6 +135,8 @@ class WbcCore {
   bool ComputeWbc(const WbcInputs& in, WbcOutputs* out);  // false -> controller failed
   void UpdateBalanceTarget();
   void Finalize(WbcOutputs* out);
+  void AllowCurrentJoints();   // widen the allowed range to the measured joints (taking control)
+  void TightenJointAllowance();  // shrink it towards the URDF range as the joints move inwards
 
   WbcConfig config_;
   model::RobotModel model_;
@@ -160,6 +162,11 @@ class WbcCore {
   JointInterpolationConfig interp_;
   bool interp_done_ = false;
   int recovery_phase_ = 0;  // 0 folding, 1 standing
+  // Joint-limit rule: allowed range per joint. The URDF range widened by the margin, and, from the
+  // moment the core takes control of joints that rest outside it, widened to where they were; the
+  // widening shrinks as they move inwards (a joint may never go further out than it was).
+  Vector12d joint_min_allowed_ = Vector12d::Zero();
+  Vector12d joint_max_allowed_ = Vector12d::Zero();
   // Balance target
   Eigen::Vector3d target_position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_rpy_ = Eigen::Vector3d::Zero();

@@ -131,6 +131,78 @@ TEST(WbcCoreSafety, EachFaultDampsWithItsCause) {
   }
 }
 
+// Start-up: a robot that lay unpowered may rest with joints outside the URDF range (+ margin). Taking
+// control there (stand up) is allowed, with no step in the commanded position; the allowance shrinks
+// as the joints move in, so a joint may never move further out than where it was, and once inside the
+// range the normal rule applies again.
+TEST(WbcCoreSafety, StandUpFromJointsRestingOutsideTheRange) {
+  WbcCore core(testing::TestWbcConfig());
+  const auto& knee = core.robot_model().joints[2];  // FR knee
+  const double margin = core.config().safety.joint_limit_margin_rad;
+  const double rest = knee.upper_rad + margin + 0.15;  // sagged beyond the limit and the margin
+  WbcOutputs out;
+  WbcInputs in = testing::StandingInputs(core.config(), 0);
+  in.has_body_state = false;
+  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  in.joints.q(2) = rest;
+  core.Step(in, &out);  // passive: no check
+  HighCommandInput cmd;
+  cmd.sequence = 1;
+  cmd.mode = M::kStandUp;
+  in.tick = 1;
+  in.new_command = &cmd;
+  core.Step(in, &out);
+  ASSERT_EQ(core.mode(), M::kStandUp);
+  EXPECT_EQ(out.safety_trip, SafetyCause::kNone);
+  EXPECT_NEAR(out.motors[2].q, rest, 1e-3) << "the command starts at the measured joint, not at the clamp";
+  // The joint follows the command inwards: no trip, and the commanded knee decreases monotonically.
+  in.new_command = nullptr;
+  double last_q = out.motors[2].q;
+  const auto ticks = static_cast<uint64_t>(core.config().stand_up.duration_s * core.config().rate_hz);
+  for (uint64_t k = 2; k < ticks / 2; ++k) {
+    in.tick = k;
+    in.joints.q(2) = out.motors[2].q;
+    core.Step(in, &out);
+    ASSERT_EQ(out.safety_trip, SafetyCause::kNone) << "tick " << k;
+    EXPECT_LE(out.motors[2].q, last_q + 1e-12);
+    last_q = out.motors[2].q;
+  }
+  ASSERT_LT(last_q, knee.upper_rad) << "half-way through the stand-up the knee is back in range";
+  // Inside the range again: moving out beyond the URDF limit + margin now trips.
+  in.tick = ticks / 2;
+  in.joints.q(2) = knee.upper_rad + margin + 0.01;
+  core.Step(in, &out);
+  EXPECT_EQ(out.safety_trip, SafetyCause::kJointLimit);
+  EXPECT_EQ(out.fault_joint, 2);
+  EXPECT_EQ(core.mode(), M::kDamping);
+}
+
+TEST(WbcCoreSafety, JointTakenOverOutsideTheRangeMayNotMoveFurtherOut) {
+  WbcCore core(testing::TestWbcConfig());
+  const auto& knee = core.robot_model().joints[5];  // FL knee
+  const double margin = core.config().safety.joint_limit_margin_rad;
+  WbcOutputs out;
+  WbcInputs in = testing::StandingInputs(core.config(), 0);
+  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  in.joints.q(5) = knee.upper_rad + 0.3;
+  HighCommandInput cmd;
+  cmd.sequence = 1;
+  cmd.mode = M::kStandUp;
+  in.new_command = &cmd;
+  core.Step(in, &out);
+  ASSERT_EQ(core.mode(), M::kStandUp);
+  in.new_command = nullptr;
+  in.tick = 1;
+  in.joints.q(5) = knee.upper_rad + 0.3 + 0.5 * margin;  // within the margin of where it was
+  core.Step(in, &out);
+  EXPECT_EQ(out.safety_trip, SafetyCause::kNone);
+  in.tick = 2;
+  in.joints.q(5) = knee.upper_rad + 0.3 + 1.5 * margin;  // further out: trips
+  core.Step(in, &out);
+  EXPECT_EQ(out.safety_trip, SafetyCause::kJointLimit);
+  EXPECT_EQ(out.fault_joint, 5);
+}
+
 TEST(WbcCoreSafety, GainsAndTargetsAreClampedToConfigLimits) {
   WbcConfig cfg = testing::TestWbcConfig();
   cfg.safety.kp_max_nm_rad = 50.0;  // below the stand-up kp of 80

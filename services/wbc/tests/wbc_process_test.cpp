@@ -26,28 +26,18 @@ TEST(WbcProcess, StandsUpBalancesAndRecoversFromPush) {
   testing::ProcessStack stack(domain, "configs/wbc.yaml", "wbc_process_test");
   auto logs = [&] { return stack.Logs(); };
 
-  dds::Participant participant(domain);
-  dds::Topic<msg::HighCmd> cmd_topic(participant, msg::TopicName("mc", msg::topic::kHighCmd));
-  dds::Topic<msg::GroundTruth> truth_topic(participant, msg::TopicName("mc", msg::topic::kGroundTruth));
-  dds::Topic<msg::LowCmd> low_cmd_topic(participant, msg::TopicName("mc", msg::topic::kLowCmd));
-  dds::Writer<msg::HighCmd> cmd_writer(participant, cmd_topic, dds::TopicQos(msg::topic::kHighCmd, true, true));
-  dds::Reader<msg::GroundTruth> truth_reader(participant, truth_topic,
-                                             dds::TopicQos(msg::topic::kGroundTruth, false, false));
-  dds::Reader<msg::LowCmd> low_cmd_reader(participant, low_cmd_topic, dds::TopicQos(msg::topic::kLowCmd, false, false));
+  testing::TestEndpoints endpoints(domain, /*lockstep=*/true);
+  dds::Participant& participant = endpoints.participant;
+  auto& cmd_writer = endpoints.cmd_writer;
+  auto& truth_reader = endpoints.truth_reader;
+  auto& low_cmd_reader = endpoints.low_cmd_reader;
   ASSERT_TRUE(cmd_writer.WaitForReaders(1, 20'000'000'000)) << logs();
   ASSERT_TRUE(truth_reader.WaitForWriters(1, 20'000'000'000)) << logs();
 
   msg::GroundTruth truth{};
   msg::LowCmd low_cmd{};
   // Waits until the ground truth reaches `tick` (the lockstep runs as fast as the processes allow).
-  auto wait_tick = [&](uint64_t tick) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (truth_reader.WaitForData(100'000'000)) truth_reader.TakeLatest(&truth);
-      if (truth.tick >= tick) return true;
-    }
-    return false;
-  };
+  auto wait_tick = [&](uint64_t tick) { return endpoints.WaitTick(tick, &truth); };
   msg::HighCmd cmd{};
   cmd.sequence = 1;
   cmd.mode = msg::ToU8(msg::Mode::kStandUp);
