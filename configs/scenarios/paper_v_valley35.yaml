@@ -1,14 +1,16 @@
 # Paper motion (2): trot along a V valley with 35 deg sides and mu 0.5 (configs/terrain/v_valley35.yaml): no foot
-# can push vertically. Body level (heuristic 30), per-foot plane pyramids (eq. 32): right legs on the right wall.
+# can push vertically (the sides start 5 cm either side of the axis, with a level floor between them where
+# the trunk lies before it stands up: configs/terrain/v_valley35.yaml). Body level (heuristic 30), per-foot plane pyramids (eq. 32): right legs on the right wall.
 # Run: deploy/launch paper_v_valley35 --lockstep --summary out.json
 name: paper_v_valley35
 description: stand up in a 35 deg V valley (mu 0.5) and trot along it at 0.3 m/s, body level
 terrain:
   kind: v
   planes:
-    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.5}   # left wall (y > 0)
-    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.5}    # right wall (y < 0)
-  leg_plane_index: [1, 0, 1, 0]   # FR, FL, HR, HL
+    - {point_m: [0.0, 0.05, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.5}   # left side (y > 0.05)
+    - {point_m: [0.0, -0.05, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.5}   # right side (y < -0.05)
+    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.5}             # 10 cm level floor between them
+  leg_plane_index: [1, 0, 1, 0]   # FR, FL, HR, HL: every foot on a 35 deg side
 fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
 phases:
   - {name: stand_up, mode: stand_up, duration_s: 2.5, terrain_mode: v_valley}

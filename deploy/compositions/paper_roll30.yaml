@@ -28,7 +28,7 @@ processes:
     after: state_estimator
   - name: wbc
     executable: services/wbc/tvmpc_wbc_service
-    config: configs/wbc_with_planner.yaml
+    config: configs/wbc_terrain.yaml
     lockstep_args: [--lockstep]
     after: [state_estimator, mpc_planner]
   - name: recorder

@@ -18,7 +18,7 @@ processes:
     lockstep_args: [--lockstep]
   - name: state_estimator
     executable: services/state_estimator/tvmpc_state_estimator
-    config: configs/state_estimator.yaml
+    config: configs/state_estimator_slope.yaml
     lockstep_args: [--lockstep]
     after: sim_bridge
   - name: mpc_planner
@@ -28,7 +28,7 @@ processes:
     after: state_estimator
   - name: wbc
     executable: services/wbc/tvmpc_wbc_service
-    config: configs/wbc_with_planner.yaml
+    config: configs/wbc_terrain.yaml
     lockstep_args: [--lockstep]
     after: [state_estimator, mpc_planner]
   - name: recorder

@@ -18,7 +18,7 @@ processes:
     lockstep_args: [--lockstep]
   - name: state_estimator
     executable: services/state_estimator/tvmpc_state_estimator
-    config: configs/state_estimator.yaml
+    config: configs/state_estimator_slope.yaml
     lockstep_args: [--lockstep]
     after: sim_bridge
   - name: mpc_planner

@@ -44,22 +44,53 @@ Eigen::Vector3d RollPitchYaw(const Eigen::Quaterniond& q_WB) {
   return {roll, pitch, yaw};
 }
 
-double HeightAboveTerrain(const Scenario& scenario, const Eigen::Vector3d& p_W) {
-  if (!scenario.terrain || scenario.terrain->planes.empty()) return p_W.z();
+namespace {
+
+// The terrain plane that is the surface at (x, y): the highest there for a slope or valley (upper
+// envelope), the lowest for steps and gaps (a conservative fall test); nullptr without terrain.
+const TerrainPlaneSpec* SurfacePlane(const Scenario& scenario, const Eigen::Vector3d& p_W, double* surface_z) {
+  if (!scenario.terrain || scenario.terrain->planes.empty()) return nullptr;
   const TerrainSpec& t = *scenario.terrain;
-  // Surface height of each plane at (x, y); a valley or slope is the upper envelope of its planes,
-  // steps and gaps are judged against the lowest plane (a conservative fall test).
   const bool envelope = t.kind == TerrainKind::kFlat || t.kind == TerrainKind::kSlope ||
                         t.kind == TerrainKind::kV;
+  const TerrainPlaneSpec* best = nullptr;
   double surface = envelope ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   for (const TerrainPlaneSpec& plane : t.planes) {
     if (std::abs(plane.normal_W.z()) < 1e-3) continue;  // vertical faces carry no height
     const double z = plane.point_W.z() - (plane.normal_W.x() * (p_W.x() - plane.point_W.x()) +
                                           plane.normal_W.y() * (p_W.y() - plane.point_W.y())) /
                                              plane.normal_W.z();
-    surface = envelope ? std::max(surface, z) : std::min(surface, z);
+    if (envelope ? z > surface : z < surface) {
+      surface = z;
+      best = &plane;
+    }
   }
-  return std::isfinite(surface) ? p_W.z() - surface : p_W.z();
+  if (surface_z != nullptr) *surface_z = surface;
+  return best;
+}
+
+}  // namespace
+
+double HeightAboveTerrain(const Scenario& scenario, const Eigen::Vector3d& p_W) {
+  double surface = 0.0;
+  return SurfacePlane(scenario, p_W, &surface) != nullptr ? p_W.z() - surface : p_W.z();
+}
+
+Eigen::Vector2d ReferenceRollPitch(const Scenario& scenario, const Eigen::Vector3d& p_W, double yaw_rad,
+                                   const CommandedMotion& commanded) {
+  const bool aligned =
+      commanded.terrain_mode == TerrainMode::kKnownPlane || commanded.terrain_mode == TerrainMode::kEstimatedPlane;
+  const TerrainPlaneSpec* plane = aligned ? SurfacePlane(scenario, p_W, nullptr) : nullptr;
+  if (plane == nullptr) return {commanded.roll_rad, commanded.pitch_rad};
+  const Eigen::AngleAxisd yaw(yaw_rad, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d n_h = yaw.inverse() * plane->normal_W.normalized();  // normal in the heading frame
+  const double plane_roll = -std::asin(std::clamp(n_h.y(), -1.0, 1.0));
+  const double plane_pitch = std::atan2(n_h.x(), n_h.z());
+  const Eigen::Quaterniond q = yaw * Eigen::AngleAxisd(plane_pitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(plane_roll, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(commanded.pitch_rad, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(commanded.roll_rad, Eigen::Vector3d::UnitX());
+  return RollPitchYaw(q).head<2>();
 }
 
 TimeStats ComputeTimeStats(std::vector<double> values) {
@@ -131,8 +162,9 @@ void RunMetrics::AddMotion(const MotionSample& sample, const CommandedMotion& co
     sum_sq_vel_ += v_err.squaredNorm();
     const double yaw_rate_err = sample.omega_W.z() - commanded.yaw_rate_rad_s;
     sum_sq_yaw_rate_ += yaw_rate_err * yaw_rate_err;
-    const double roll_err = WrapAngle(rpy.x() - commanded.roll_rad);
-    const double pitch_err = WrapAngle(rpy.y() - commanded.pitch_rad);
+    const Eigen::Vector2d reference = ReferenceRollPitch(scenario_, sample.position_W, rpy.z(), commanded);
+    const double roll_err = WrapAngle(rpy.x() - reference.x());
+    const double pitch_err = WrapAngle(rpy.y() - reference.y());
     sum_sq_orient_ += roll_err * roll_err + pitch_err * pitch_err;
     max_tilt_ = std::max(max_tilt_, std::max(std::abs(rpy.x()), std::abs(rpy.y())));
     min_height_ = std::min(min_height_, height);

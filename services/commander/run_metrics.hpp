@@ -32,6 +32,9 @@ struct CommandedMotion {
   double yaw_rate_rad_s = 0.0;
   double roll_rad = 0.0;
   double pitch_rad = 0.0;
+  // known_plane / estimated_plane: roll and pitch are relative to the terrain plane under the trunk
+  // (the body is aligned to it, paper eq. 31); otherwise to the world horizontal.
+  TerrainMode terrain_mode = TerrainMode::kFlat;
   bool measure = false;
 };
 
@@ -164,6 +167,14 @@ Eigen::Vector3d RollPitchYaw(const Eigen::Quaterniond& q_WB);
 
 // Height of the trunk above the terrain plane under it (z when there is no terrain spec) [m].
 double HeightAboveTerrain(const Scenario& scenario, const Eigen::Vector3d& p_W);
+
+// The roll and pitch (ZYX angles of R_WB) the trunk should have at p_W with heading `yaw_rad`:
+// the commanded ones, composed with the terrain plane under the trunk (as the planner's eq. 31
+// reference: yaw, then the plane's pitch and roll in the heading frame, then the commanded pitch and
+// roll) when the command aligns the body to the plane (known_plane, estimated_plane) and the
+// scenario has a terrain [rad].
+Eigen::Vector2d ReferenceRollPitch(const Scenario& scenario, const Eigen::Vector3d& p_W, double yaw_rad,
+                                   const CommandedMotion& commanded);
 
 TimeStats ComputeTimeStats(std::vector<double> values);
 

@@ -64,6 +64,7 @@ CommandedMotion CommandedAt(const Scenario& scenario, double t_s) {
   m.yaw_rate_rad_s = c.yaw_rate_rad_s;
   m.roll_rad = c.roll_rad;
   m.pitch_rad = c.pitch_rad;
+  m.terrain_mode = c.terrain_mode;
   const int index = PhaseAt(scenario, t_s);
   m.measure = index >= 0 && t_s < scenario.total_duration_s() && scenario.phases[static_cast<size_t>(index)].measure;
   return m;

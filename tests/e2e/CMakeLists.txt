@@ -8,7 +8,16 @@ function(tvmpc_e2e_test name selector timeout)
     ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# Same, for the classes of test_paper.py.
+function(tvmpc_paper_test name selector timeout)
+  add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paper.py ${selector})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS integration RESOURCE_LOCK tvmpc_e2e
+    ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
 if(TVMPC_BUILD_TESTS)
+  add_test(NAME e2e_paper_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paper.py WbcTerrainConfig)
+  set_tests_properties(e2e_paper_configs PROPERTIES TIMEOUT 60 LABELS unit)
   add_test(NAME e2e_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_configs.py)
   set_tests_properties(e2e_configs PROPERTIES TIMEOUT 60 LABELS unit
     ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
@@ -36,5 +45,12 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_e2e_test(e2e_turn Turn 240)
     tvmpc_e2e_test(e2e_bound Bound 180)
     tvmpc_e2e_test(e2e_pronk Pronk 180)
+    # The paper's terrain and roll motions (test_paper.py, one class each; docs/results.md "Simbody runs").
+    tvmpc_paper_test(e2e_paper_slope25 Slope25 300)
+    tvmpc_paper_test(e2e_paper_v_valley35 VValley35 300)
+    tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
+    # Slope and valley fall in the whole stack (feet slip, docs/results.md "Simbody runs"): runnable with
+    # `ctest -L known_failing`, excluded from the gate like e2e_trot.
+    set_property(TEST e2e_paper_slope25 e2e_paper_v_valley35 APPEND PROPERTY LABELS known_failing)
   endif()
 endif()

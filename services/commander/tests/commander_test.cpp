@@ -292,6 +292,40 @@ TEST(RunMetrics, HeightAboveTerrainPlanes) {
   EXPECT_NEAR(HeightAboveTerrain(s, {1.0, 0.0, 0.45}), 0.45, 1e-12);
 }
 
+TEST(RunMetrics, OrientationReferenceFollowsThePlaneWhenAligned) {
+  Scenario s = Load(kWalk);
+  CommandedMotion c;
+  c.roll_rad = 0.1;
+  c.terrain_mode = TerrainMode::kKnownPlane;
+  // No terrain: the commanded angles.
+  EXPECT_NEAR(ReferenceRollPitch(s, Eigen::Vector3d::Zero(), 0.3, c).x(), 0.1, 1e-12);
+  // 25 deg slope rising towards +x (normal tilted towards -x).
+  const double a = 25.0 * 3.14159265358979 / 180.0;
+  s.terrain = TerrainSpec{};
+  s.terrain->kind = TerrainKind::kSlope;
+  s.terrain->planes.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d(-std::sin(a), 0, std::cos(a)), 0.6});
+  c.roll_rad = 0.0;
+  // Facing uphill (+x): nose up, pitch = -25 deg; facing across (+y): rolled, roll = +25 deg.
+  Eigen::Vector2d up = ReferenceRollPitch(s, Eigen::Vector3d::Zero(), 0.0, c);
+  EXPECT_NEAR(up.x(), 0.0, 1e-9);
+  EXPECT_NEAR(up.y(), -a, 1e-9);
+  Eigen::Vector2d across = ReferenceRollPitch(s, Eigen::Vector3d::Zero(), 0.5 * 3.14159265358979, c);
+  EXPECT_NEAR(std::abs(across.x()), a, 1e-6);
+  EXPECT_NEAR(across.y(), 0.0, 1e-6);
+  // The reference body z is the plane normal, whatever the heading.
+  for (double yaw : {0.0, 0.7, 2.0, -1.2}) {
+    const Eigen::Vector2d rp = ReferenceRollPitch(s, Eigen::Vector3d::Zero(), yaw, c);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rp.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rp.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    EXPECT_NEAR((R.col(2) - s.terrain->planes[0].normal_W).norm(), 0.0, 1e-9) << yaw;
+  }
+  // Level modes ignore the plane.
+  c.terrain_mode = TerrainMode::kVValley;
+  EXPECT_NEAR(ReferenceRollPitch(s, Eigen::Vector3d::Zero(), 0.0, c).y(), 0.0, 1e-12);
+}
+
 TEST(Messages, HighCmdCarriesTheCommand) {
   HighCommand c;
   c.sequence = 7;

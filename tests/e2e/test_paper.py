@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""The paper's terrain and body-roll motions on the whole Simbody stack over DDS (issue 9): each
+composition deploy/compositions/paper_<name>.yaml in lockstep with its scenario, asserted on the
+commander's summary: success, no fall, and the tracking bounds stated per class (orientation RMS
+against the plane-aligned or commanded roll/pitch, body-frame velocity RMS against the command,
+distance against the integral of the commanded speed). Select one class per CTest entry:
+test_paper.py Slope25, VValley35, Roll30, WbcTerrainConfig."""
+
+import unittest
+
+from e2e_support import run_scenario
+from test_configs import differences, load
+
+
+class PaperCase(unittest.TestCase):
+    composition = ""
+    # Bounds (each class states its own): RMS of the roll/pitch error [rad], of the body-frame
+    # horizontal velocity error [m/s], and |distance - commanded| / commanded.
+    max_rms_orientation_rad = 0.0
+    max_rms_velocity_m_s = 0.0
+    max_distance_error_fraction = 0.0  # None: not checked (the class checks its own distance)
+    max_mean_lateral_drift_m = None     # None: not checked
+
+    def run_and_check(self):
+        s = run_scenario(self, self.composition, self.composition, timeout_s=300)
+        self.assertEqual(s["planner"], "tv_mpc")
+        self.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
+        self.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
+        self.assertEqual(s["safety_events"], 0)
+        self.assertGreater(s["measured_samples"], 1000)
+        self.assertLess(s["rms_orientation_error_rad"], self.max_rms_orientation_rad)
+        self.assertLess(s["rms_velocity_error_m_s"], self.max_rms_velocity_m_s)
+        commanded = s["commanded_distance_m"]
+        self.assertGreater(commanded, 0.5)
+        if self.max_distance_error_fraction is not None:
+            self.assertLess(abs(s["distance_m"] - commanded) / commanded, self.max_distance_error_fraction,
+                            f"moved {s['distance_m']:.2f} m of {commanded:.2f} m")
+        if self.max_mean_lateral_drift_m is not None:
+            self.assertLess(s["mean_lateral_drift_m"], self.max_mean_lateral_drift_m)
+        self.assertTrue(s["success"])
+        self.assertEqual(s["launcher_exit_code"], 0)
+        return s
+
+
+class Slope25(PaperCase):
+    """Trot up, across and down the 25 deg slope (mu 0.6), body aligned to the plane. The summary's
+    distance is the net displacement, in which up and down cancel: the speed in each direction is
+    bounded through the body-frame velocity RMS, and the net displacement must be the across leg's."""
+    composition = "paper_slope25"
+    max_rms_orientation_rad = 0.08
+    max_rms_velocity_m_s = 0.12
+    max_distance_error_fraction = None
+
+    def test_up_across_down(self):
+        s = self.run_and_check()
+        # The across leg: 0.3 m/s for 3 s with a 0.5 s ramp (0.825 m along the plane), +-30 %.
+        self.assertGreater(s["distance_m"], 0.58)
+        self.assertLess(s["distance_m"], 1.3)
+
+
+class VValley35(PaperCase):
+    """Trot 5 s along the 35 deg V valley (mu 0.5 < tan 35 deg), body level, per-foot planes."""
+    composition = "paper_v_valley35"
+    max_rms_orientation_rad = 0.08
+    max_rms_velocity_m_s = 0.12
+    max_distance_error_fraction = 0.3
+    max_mean_lateral_drift_m = 0.1
+
+    def test_trot_along_the_valley(self):
+        self.run_and_check()
+
+
+class Roll30(PaperCase):
+    """Trot at 0.3 m/s on flat ground with the body rolled +30 deg for 3 s, then -30 deg for 3 s.
+    The roll command steps (0 -> +30 -> -30 deg), so the orientation RMS includes the transients
+    (the TV-MPC takes a new command in through its horizon's tail: docs/results.md)."""
+    composition = "paper_roll30"
+    max_rms_orientation_rad = 0.30
+    max_rms_velocity_m_s = 0.10
+    max_distance_error_fraction = 0.2
+    max_mean_lateral_drift_m = 0.1
+
+    def test_trot_with_roll_plus_minus_30deg(self):
+        s = self.run_and_check()
+        self.assertGreater(s["max_tilt_rad"], 0.45)  # the roll was really held near 30 deg
+        self.assertLess(s["max_tilt_rad"], 0.8)
+
+
+class WbcTerrainConfig(unittest.TestCase):
+    """configs/wbc_terrain.yaml is configs/wbc_with_planner.yaml with exactly the two documented keys."""
+
+    def test_differs_in_tilt_limit_and_mu_only(self):
+        base, derived = load("wbc_with_planner.yaml"), load("wbc_terrain.yaml")
+        self.assertEqual(differences(base, derived), ["balance.mu", "safety.max_tilt_rad"])
+        self.assertEqual(derived["safety"]["max_tilt_rad"], 0.8)
+        self.assertEqual(derived["balance"]["mu"], 0.6)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
