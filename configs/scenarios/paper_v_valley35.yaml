@@ -4,12 +4,16 @@
 # Run: deploy/launch paper_v_valley35 --lockstep --summary out.json
 name: paper_v_valley35
 description: stand up in a 35 deg V valley (mu 0.5) and trot along it at 0.3 m/s, body level
+# mu published to the planner: 0.35 = 0.5 / sqrt(2), the friction pyramid inscribed in the simulator's Coulomb cone
+# (mu 0.5). The planner's plane-frame pyramid |f_t1|, |f_t2| <= mu f_n reaches sqrt(2) mu at its corners; with the
+# terrain's own 0.5, 81 % of the planned stance forces lay outside the true cone (median |f_t|/f_n 0.61, max 0.707),
+# the feet slid down the sides and the robot fell at 6.9-9.3 s. Still < tan 35 deg = 0.70: no foot can push vertically.
 terrain:
   kind: v
   planes:
-    - {point_m: [0.0, 0.05, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.5}   # left side (y > 0.05)
-    - {point_m: [0.0, -0.05, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.5}   # right side (y < -0.05)
-    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.5}             # 10 cm level floor between them
+    - {point_m: [0.0, 0.05, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.35}  # left side (y > 0.05)
+    - {point_m: [0.0, -0.05, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.35}  # right side (y < -0.05)
+    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.35}           # 10 cm level floor between them
   leg_plane_index: [1, 0, 1, 0]   # FR, FL, HR, HL: every foot on a 35 deg side
 fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
 phases:

@@ -49,8 +49,8 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_paper_test(e2e_paper_slope25 Slope25 300)
     tvmpc_paper_test(e2e_paper_v_valley35 VValley35 300)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
-    # Slope and valley fall in the whole stack (feet slip, docs/results.md "Simbody runs"): runnable with
-    # `ctest -L known_failing`, excluded from the gate like e2e_trot.
-    set_property(TEST e2e_paper_slope25 e2e_paper_v_valley35 APPEND PROPERTY LABELS known_failing)
+    # The slope falls in the whole stack (feet slip, docs/results.md "Simbody runs"): runnable with
+    # `ctest -L known_failing`, excluded from the gate like e2e_trot_convex.
+    set_property(TEST e2e_paper_slope25 APPEND PROPERTY LABELS known_failing)
   endif()
 endif()
