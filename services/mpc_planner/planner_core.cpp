@@ -52,7 +52,9 @@ const qp::Problem* PlannerCore::last_problem() const {
 
 bool PlannerCore::IsPlanTick(std::uint64_t tick) const {
   const auto period = static_cast<std::uint64_t>(config_.mpc_period_ticks);
-  if (have_planned_tick_ && tick == last_planned_tick_) return false;
+  // A tick is planned once; a tick that produced no plan (e.g. its estimate was still initializing) is planned
+  // again when its sample comes again (the lockstep simulator repeats tick 0 until a controller answers).
+  if (have_planned_tick_ && tick == last_planned_tick_) return !published_last_tick_;
   if (tick % period == 0) return true;
   return have_planned_tick_ && tick > last_planned_tick_ + period;
 }
@@ -263,6 +265,11 @@ void PlannerCore::Step(const Inputs& in, Outputs* out) {
   out->solved = false;
   out->leap_rejected = false;
   if (!IsPlanTick(in.tick)) return;
+  PlanTick(in, out);
+  published_last_tick_ = out->plan_ready;
+}
+
+void PlannerCore::PlanTick(const Inputs& in, Outputs* out) {
   if (have_planned_tick_ && in.tick < last_planned_tick_) {
     // Time went backwards (simulator reset): start over as after construction.
     scheduler_->Reset(config_.initial_gait, 0.0);

@@ -3,7 +3,8 @@
 // (common/mpc/heuristics) → the configured planner (TvMpc or ConvexMpc) → a plan tagged with its tick.
 // No DDS here: main.cpp translates messages to these structs (plan_messages.hpp) and back.
 //
-// Timing: one plan on every tick that is a multiple of mpc_period_ticks (or the first tick after a missed one);
+// Timing: one plan on every tick that is a multiple of mpc_period_ticks (or the first tick after a missed one; a
+// repeated tick that produced no plan the first time is planned again);
 // controller time t = tick / control_rate_hz. Other ticks produce no plan.
 // Behaviour without input: no body state yet (or an invalid one) → no plan, or the shifted previous plan flagged
 // degraded once one exists. No command yet → stand, holding the measured pose. A failed solve (planner status not
@@ -137,6 +138,7 @@ class PlannerCore {
 
  private:
   double TimeOf(std::uint64_t tick) const { return static_cast<double>(tick) / config_.control_rate_hz; }
+  void PlanTick(const Inputs& in, Outputs* out);
   void UpdateGait(const Inputs& in, double now, Outputs* out);
   void UpdatePlanes(const Inputs& in, double now);
   void StartLeapLanding(const Inputs& in);
@@ -158,6 +160,7 @@ class PlannerCore {
   Plan last_plan_;
   bool have_planned_tick_ = false;
   std::uint64_t last_planned_tick_ = 0;
+  bool published_last_tick_ = false;  // the last planned tick produced a plan
   CommandMode last_mode_ = CommandMode::kIdle;
   bool have_mode_ = false;
   gait::GaitType requested_gait_ = gait::GaitType::kStand;

@@ -370,5 +370,22 @@ TEST(PlannerCore, LeapLandsOnThePlaneBelowTheTargetAndFeetThenTakeItsPlane) {
   }
 }
 
+// The lockstep simulator repeats LowState_ 0 until a controller answers; the estimator's first answer is
+// `initializing` (no plan: nothing to shift), a later one is ok: that repeat of tick 0 gets its plan.
+TEST(PlannerCore, ATickWithoutAPlanIsPlannedWhenItComesAgain) {
+  PlannerCore core(Load(ConfigText("tv_mpc")));
+  Outputs out;
+  Inputs in = StandingInputs(0);
+  in.body.valid = false;
+  core.Step(in, &out);
+  EXPECT_FALSE(out.plan_ready);
+  in.body.valid = true;
+  core.Step(in, &out);
+  ASSERT_TRUE(out.plan_ready);
+  EXPECT_EQ(out.plan.tick, 0u);
+  core.Step(in, &out);
+  EXPECT_FALSE(out.plan_ready) << "a tick with a plan is not planned twice";
+}
+
 }  // namespace
 }  // namespace tvmpc::planner
