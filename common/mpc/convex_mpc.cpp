@@ -28,6 +28,12 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 
 double WrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
 
+// v scaled down to at most `limit` in norm.
+Eigen::Vector2d ClampNorm(const Eigen::Vector2d& v, double limit) {
+  const double n = v.norm();
+  return n > limit ? Eigen::Vector2d(v * (limit / n)) : v;
+}
+
 qp::Settings SolverSettings(const ConvexMpcConfig& config) {
   qp::Settings s;
   s.max_iterations = config.qp_max_iterations;
@@ -66,6 +72,13 @@ void ValidateConvexMpcConfig(const ConvexMpcConfig& c) {
   if (!c.state_weights.allFinite() || c.state_weights.minCoeff() < 0) fail("state_weights", "12 values >= 0");
   if (!(c.force_weight > 0) || !std::isfinite(c.force_weight)) fail("force_weight", "> 0");
   if (c.qp_max_iterations < 1) fail("qp_max_iterations", ">= 1");
+  auto non_negative = [&](double v, const char* field) {
+    if (!(v >= 0) || !std::isfinite(v)) fail(field, "a finite number >= 0");
+  };
+  non_negative(c.max_position_error_m, "max_position_error_m");
+  non_negative(c.max_yaw_error_rad, "max_yaw_error_rad");
+  non_negative(c.tilt_integral_gain_per_s, "tilt_integral_gain_per_s");
+  non_negative(c.max_tilt_compensation_rad, "max_tilt_compensation_rad");
 }
 
 ConvexMpcConfig LoadConvexMpcConfig(const config::Node& node, int horizon, double dt_s, const SrbmParams& body) {
@@ -76,9 +89,17 @@ ConvexMpcConfig LoadConvexMpcConfig(const config::Node& node, int horizon, doubl
   if (node.Has("state_weights")) c.state_weights = node.GetVector("state_weights", kN);
   c.force_weight = node.GetOr<double>("force_weight", c.force_weight);
   c.qp_max_iterations = node.GetOr<int>("qp_max_iterations", c.qp_max_iterations);
+  c.max_position_error_m = node.GetOr<double>("max_position_error_m", c.max_position_error_m);
+  c.max_yaw_error_rad = node.GetOr<double>("max_yaw_error_rad", c.max_yaw_error_rad);
+  c.tilt_integral_gain_per_s = node.GetOr<double>("tilt_integral_gain_per_s", c.tilt_integral_gain_per_s);
+  c.max_tilt_compensation_rad = node.GetOr<double>("max_tilt_compensation_rad", c.max_tilt_compensation_rad);
   node.Check(c.state_weights.minCoeff() >= 0, "state_weights", "12 weights >= 0");
   node.Check(c.force_weight > 0, "force_weight", "a positive number");
   node.Check(c.qp_max_iterations >= 1, "qp_max_iterations", "an integer >= 1");
+  node.Check(c.max_position_error_m >= 0, "max_position_error_m", "a number >= 0");
+  node.Check(c.max_yaw_error_rad >= 0, "max_yaw_error_rad", "a number >= 0");
+  node.Check(c.tilt_integral_gain_per_s >= 0, "tilt_integral_gain_per_s", "a number >= 0");
+  node.Check(c.max_tilt_compensation_rad >= 0, "max_tilt_compensation_rad", "a number >= 0");
   node.Finish();
   try {
     ValidateConvexMpcConfig(c);
@@ -129,6 +150,38 @@ ConvexMpc::ConvexMpc(const ConvexMpcConfig& config)
 
 ConvexMpc::~ConvexMpc() = default;
 
+void ConvexMpc::UpdateReferenceFeedback(bool restart, bool integrate_tilt, const ConvexState& x0) {
+  Scratch& s = *scratch_;
+  const int N = config_.horizon;
+  const double dt = config_.dt_s;
+  const ConvexState& start = s.reference[0];
+  if (restart || !have_reference_state_) {
+    desired_position_ = start.segment<2>(kP);
+    desired_yaw_ = start(kTh + 2);
+    tilt_compensation_.setZero();
+    have_reference_state_ = true;
+  } else {
+    // One MPC period since the last update (the planner's period equals dt_s).
+    desired_position_ += dt * start.segment<2>(kV);
+    desired_yaw_ += s.reference[1](kTh + 2) - start(kTh + 2);  // the reference's yaw advance over one step
+    const Eigen::Vector2d tilt_error = start.segment<2>(kTh) - x0.segment<2>(kTh);
+    if (integrate_tilt) tilt_compensation_ += config_.tilt_integral_gain_per_s * dt * tilt_error;
+  }
+  const double tilt_limit = config_.tilt_integral_gain_per_s > 0 ? config_.max_tilt_compensation_rad : 0.0;
+  tilt_compensation_ = tilt_compensation_.cwiseMax(-tilt_limit).cwiseMin(tilt_limit);
+  position_offset_ = ClampNorm(desired_position_ - start.segment<2>(kP), config_.max_position_error_m);
+  desired_position_ = start.segment<2>(kP) + position_offset_;
+  yaw_offset_ = std::clamp(WrapToPi(desired_yaw_ - start(kTh + 2)), -config_.max_yaw_error_rad,
+                           config_.max_yaw_error_rad);
+  desired_yaw_ = start(kTh + 2) + yaw_offset_;
+  for (int i = 1; i <= N; ++i) {
+    ConvexState& r = s.reference[static_cast<size_t>(i)];
+    r.segment<2>(kP) += position_offset_;
+    r(kTh + 2) += yaw_offset_;
+    r.segment<2>(kTh) += tilt_compensation_;
+  }
+}
+
 PlannerStatus ConvexMpc::Update(const PlannerInput& input, PlannerOutput* output) {
   const auto t_start = std::chrono::steady_clock::now();
   Scratch& s = *scratch_;
@@ -164,22 +217,30 @@ PlannerStatus ConvexMpc::Update(const PlannerInput& input, PlannerOutput* output
     }
   }
   for (int k = 0; valid && k <= N; ++k) valid = input.heuristic[static_cast<size_t>(k)].allFinite();
-  if (!valid) return finish(PlannerStatus::kInvalidInput);
+  if (!valid) {
+    have_reference_state_ = false;
+    return finish(PlannerStatus::kInvalidInput);
+  }
   s.var_offset[static_cast<size_t>(N)] = 3 * stance_feet;
 
-  // Initial state and reference (yaw unwrapped from the measured yaw).
+  // Initial state and reference (yaw unwrapped from the measured yaw); reference[0] is the heuristic's start.
   ConvexState x0;
   x0.segment<3>(kTh) = EulerZyxFromQuaternion(m.orientation);
   x0.segment<3>(kP) = m.position_world;
   x0.segment<3>(kW) = m.omega_world;
   x0.segment<3>(kV) = m.velocity_world;
   double previous_yaw = x0(kTh + 2);
-  for (int i = 1; i <= N; ++i) {
+  for (int i = 0; i <= N; ++i) {
     ConvexState& r = s.reference[static_cast<size_t>(i)];
     r = ToConvexState(body, input.heuristic[static_cast<size_t>(i)]);
     r(kTh + 2) = previous_yaw + WrapToPi(r(kTh + 2) - previous_yaw);
     previous_yaw = r(kTh + 2);
   }
+  bool any_swing = false;
+  for (int k = 0; k < N; ++k) {
+    for (bool c : sched.in_contact[static_cast<size_t>(k)]) any_swing = any_swing || !c;
+  }
+  UpdateReferenceFeedback(input.restart, any_swing, x0);
 
   // Yaw-only model held over the horizon; exact ZOH (A² = 0).
   const double yaw = x0(kTh + 2);
@@ -282,7 +343,10 @@ PlannerStatus ConvexMpc::Update(const PlannerInput& input, PlannerOutput* output
   if (n > 0) {
     const qp::Status qs = solver_.Solve(problem, &result_);
     output->qp_iterations = result_.iterations;
-    if (qs != qp::Status::kOptimal) return finish(PlannerStatus::kQpFailed);
+    if (qs != qp::Status::kOptimal) {
+      have_reference_state_ = false;
+      return finish(PlannerStatus::kQpFailed);
+    }
   }
 
   // Forces per step and the predicted trajectory.

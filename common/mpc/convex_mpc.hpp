@@ -11,6 +11,18 @@
 // Σ_{i=1..N} ‖x_i − x*_i‖²_Q + α Σ ‖f‖², friction pyramid about WORLD z (|f_x|, |f_y| ≤ μ f_z, 0 ≤ f_z ≤ f_z,max, μ
 // and f_z,max from the schedule; the plane rotations are ignored, as in [16]).
 //
+// Reference (as MIT's locomotion controller builds it around the MPC): the heuristic x*_H gives the commanded motion
+// from the measured state; three pieces of state kept across updates add feedback it lacks, each reset by
+// `input.restart`, on the first update and after a failed one:
+// - a world desired position (x, y) integrated from the reference velocity, kept within max_position_error_m of
+//   the heuristic's start (the measured position while walking), so velocity errors are corrected in position;
+// - a desired yaw integrated from the reference yaw rate, kept within max_yaw_error_rad: a heading hold;
+// - a roll/pitch offset integrating the tilt error (gain tilt_integral_gain_per_s, clamped to
+//   max_tilt_compensation_rad; it integrates only while some foot swings within the horizon, so a four-foot
+//   stand, which MIT's weights balance well, does not wind it up on a push), added to the reference: the steady tilt that MIT's weights (roll/pitch 0.25)
+//   otherwise leave under an unmodelled torque (e.g. touchdown impacts) is integrated away.
+// All three shift the reference at every horizon step by the same amount; 0 disables each.
+//
 // Interface conversion: the 13-state reference x* = (r, ṙ, L2, q) becomes (Θ(q), r, ω = I(q)⁻¹(L2 − m r × ṙ), ṙ)
 // with the same lumped body as the time-varying MPC, yaw unwrapped to stay continuous from the measured yaw; the
 // prediction is converted back (q from Θ, L2 = I(q) ω + m r × ṙ).
@@ -43,11 +55,18 @@ struct ConvexMpcConfig {
   ConvexState state_weights = (ConvexState() << 0.25, 0.25, 10, 2, 2, 50, 0, 0, 0.3, 0.2, 0.2, 0.1).finished();
   double force_weight = 4e-5;  // α [1/N²]
   int qp_max_iterations = 500;
+  // Reference feedback (see the header comment; MIT's position clamp is 0.1 m). 0 disables each; on by default.
+  double max_position_error_m = 0.1;
+  double max_yaw_error_rad = 0.2;
+  double tilt_integral_gain_per_s = 1.0;  // [1/s]
+  double max_tilt_compensation_rad = 0.25;
 };
 
 // Throws std::invalid_argument naming the field.
 void ValidateConvexMpcConfig(const ConvexMpcConfig& config);
-// Reads a `convex_mpc` mapping: state_weights (12), force_weight, qp_max_iterations (all optional). horizon, dt_s
+// Reads a `convex_mpc` mapping: state_weights (12), force_weight, qp_max_iterations, max_position_error_m,
+// max_yaw_error_rad, tilt_integral_gain_per_s, max_tilt_compensation_rad (all optional, each >= 0 except the first
+// three as before). horizon, dt_s
 // and the body come from the caller (shared with the planner config). Calls Finish(); throws config::ConfigError.
 ConvexMpcConfig LoadConvexMpcConfig(const config::Node& node, int horizon, double dt_s, const SrbmParams& body);
 
@@ -68,14 +87,28 @@ class ConvexMpc final : public Planner {
   const ConvexMpcConfig& config() const { return config_; }
   const qp::Problem* last_problem() const { return last_problem_; }  // for --dump-qp and tests
   const qp::Result& last_result() const { return result_; }
+  // Reference feedback state of the last update: desired − heuristic start in (x, y), yaw, and the roll/pitch offset.
+  Eigen::Vector2d position_offset() const { return position_offset_; }
+  double yaw_offset() const { return yaw_offset_; }
+  Eigen::Vector2d tilt_compensation() const { return tilt_compensation_; }
 
  private:
   struct Scratch;
+  // Advances the world desired position / yaw and (if integrate_tilt) the tilt integral, or resets them, then
+  // shifts scratch_->reference[1..N] by the resulting offsets.
+  void UpdateReferenceFeedback(bool restart, bool integrate_tilt, const ConvexState& x0);
   ConvexMpcConfig config_;
   qp::Solver solver_;
   qp::Result result_;
   std::unique_ptr<Scratch> scratch_;
   const qp::Problem* last_problem_ = nullptr;
+  // Reference feedback state (reset on restart / first update / failure).
+  bool have_reference_state_ = false;
+  Eigen::Vector2d desired_position_ = Eigen::Vector2d::Zero();
+  double desired_yaw_ = 0;
+  Eigen::Vector2d position_offset_ = Eigen::Vector2d::Zero();
+  double yaw_offset_ = 0;
+  Eigen::Vector2d tilt_compensation_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace tvmpc::mpc

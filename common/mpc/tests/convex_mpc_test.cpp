@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <random>
@@ -253,6 +254,129 @@ TEST(ConvexMpc, OfflineStandingBalanceRecoversFromAPerturbation) {
   EXPECT_LT(std::abs(rpy.x()) + std::abs(rpy.y()), 2e-3);
   EXPECT_LT(std::abs(rpy.z()), 5e-3);
   EXPECT_LT(max_tilt, 0.01);
+}
+
+
+ConvexMpcConfig WithoutReferenceFeedback() {
+  ConvexMpcConfig c;
+  c.max_position_error_m = 0;
+  c.max_yaw_error_rad = 0;
+  c.tilt_integral_gain_per_s = 0;
+  return c;
+}
+
+// Reference feedback state: the world desired position advances with the reference velocity while the body stays
+// put, until clamped at max_position_error_m; the desired yaw likewise with the reference yaw rate; the tilt
+// integral grows with a constant pitch error until clamped; `restart` resets all three.
+TEST(ConvexMpcReference, FeedbackStateIntegratesClampsAndResets) {
+  ConvexMpcConfig cfg;  // defaults: 0.1 m, 0.2 rad, 1/s, 0.25 rad
+  ConvexMpc mpc{cfg};
+  MeasuredState m;
+  m.position_world = Eigen::Vector3d(0.3, -0.2, 0.29);
+  m.orientation = QuaternionFromEulerZyx(Eigen::Vector3d(0, 0.1, 0.4));  // pitched 0.1 rad nose-down
+  LocomotionCommand cmd;
+  cmd.velocity_world = Eigen::Vector3d(0.5, 0, 0);
+  cmd.yaw_rate_rad_s = 0.5;
+  PlannerInput in;
+  in.schedule = MakeSchedule(true, 5, Eigen::Vector3d(0.3, -0.2, 0));
+  in.measured = m;
+  WalkingHeuristic(SrbmParams{}, m, cmd, TerrainPlane(), BodyAlignment::kLevel, kHorizon, kDt, &in.heuristic);
+  PlannerOutput out;
+  ASSERT_EQ(mpc.Update(in, &out), PlannerStatus::kOk);
+  EXPECT_NEAR(mpc.position_offset().norm(), 0, 1e-12) << "first update starts at the heuristic";
+  EXPECT_NEAR(mpc.yaw_offset(), 0, 1e-12);
+  EXPECT_NEAR(mpc.tilt_compensation().norm(), 0, 1e-12);
+  for (int i = 1; i <= 3; ++i) {
+    ASSERT_EQ(mpc.Update(in, &out), PlannerStatus::kOk);
+    EXPECT_NEAR(mpc.position_offset().x(), 0.5 * kDt * i, 1e-9);
+    EXPECT_NEAR(mpc.position_offset().y(), 0, 1e-9);
+    EXPECT_NEAR(mpc.yaw_offset(), 0.5 * kDt * i, 1e-9);
+    EXPECT_NEAR(mpc.tilt_compensation().y(), -0.1 * kDt * i, 1e-9) << "pitch error 0 − 0.1 integrated";
+    EXPECT_NEAR(mpc.tilt_compensation().x(), 0, 1e-9);
+  }
+  for (int i = 0; i < 200; ++i) ASSERT_EQ(mpc.Update(in, &out), PlannerStatus::kOk);
+  EXPECT_NEAR(mpc.position_offset().norm(), 0.1, 1e-9);
+  EXPECT_NEAR(mpc.yaw_offset(), 0.2, 1e-9);
+  EXPECT_NEAR(mpc.tilt_compensation().y(), -0.25, 1e-9);
+  in.restart = true;
+  ASSERT_EQ(mpc.Update(in, &out), PlannerStatus::kOk);
+  EXPECT_NEAR(mpc.position_offset().norm() + std::abs(mpc.yaw_offset()) + mpc.tilt_compensation().norm(), 0, 1e-12);
+  // Disabled: nothing accumulates.
+  ConvexMpc plain{WithoutReferenceFeedback()};
+  in.restart = false;
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(plain.Update(in, &out), PlannerStatus::kOk);
+  EXPECT_EQ(plain.position_offset().norm() + std::abs(plain.yaw_offset()) + plain.tilt_compensation().norm(), 0.0);
+}
+
+// Offline trot (nonlinear SRBM, RK4) at 0.5 m/s with an unmodelled disturbance like the one measured in Simbody
+// (feet touching down outside the planned stance: about −4 N along x per stance foot, a nose-down torque, plus a
+// small yaw torque): with MIT's weights alone the baseline leans and runs off speed and heading; with the
+// reference feedback it holds speed, pitch and heading. Figures printed.
+struct DisturbedTrot {
+  double mean_vx = 0;       // last 2 s
+  double mean_pitch = 0;    // last 2 s
+  double final_yaw = 0;
+  double lateral_m = 0;     // final y
+};
+
+DisturbedTrot RunDisturbedTrot(const ConvexMpcConfig& cfg) {
+  const SrbmParams body;
+  ConvexMpc mpc{cfg};
+  testing::TestGaitSpec spec;
+  spec.pattern = testing::TestPattern::kTrot;
+  testing::TestGait gait(spec);
+  testing::FootholdCommand foothold;
+  foothold.velocity_world = Eigen::Vector3d(0.5, 0, 0);
+  State x = MakeState(body, Eigen::Vector3d(0, 0, 0.29), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(),
+                      Eigen::Vector3d::Zero());
+  PlannerInput in;
+  PlannerOutput out;
+  DisturbedTrot r;
+  const int steps = 200;  // 5.2 s
+  int averaged = 0;
+  for (int step = 0; step < steps; ++step) {
+    in.restart = step == 0;
+    in.measured = testing::ToMeasured(body, x);
+    LocomotionCommand cmd;
+    const double yaw = HeadingYaw(in.measured.orientation);
+    cmd.velocity_world = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(0.5, 0, 0);
+    foothold.velocity_world = cmd.velocity_world;
+    gait.Fill(step * kDt, x, foothold, kHorizon, kDt, &in.schedule);
+    WalkingHeuristic(body, in.measured, cmd, TerrainPlane(), BodyAlignment::kLevel, kHorizon, kDt, &in.heuristic);
+    Input u = Input::Zero();
+    if (mpc.Update(in, &out) == PlannerStatus::kOk) u = out.forces[0];
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!in.schedule.in_contact[0][leg]) continue;
+      const bool right = leg == 0 || leg == 2;
+      u(3 * leg) += -4.0 + (right ? -1.0 : 1.0);
+    }
+    x = testing::Integrate(body, x, u, in.schedule.foot_position_world[0], in.schedule.in_contact[0], kDt, 8);
+    x.segment<4>(kQuat).normalize();
+    if (step >= steps - 77) {
+      r.mean_vx += x(kVel);
+      r.mean_pitch += EulerZyxFromQuaternion(VectorToQuat(x.segment<4>(kQuat))).y();
+      ++averaged;
+    }
+  }
+  r.mean_vx /= averaged;
+  r.mean_pitch /= averaged;
+  r.final_yaw = EulerZyxFromQuaternion(VectorToQuat(x.segment<4>(kQuat))).z();
+  r.lateral_m = x(1);
+  return r;
+}
+
+TEST(ConvexMpcReference, ReferenceFeedbackRejectsAnUnmodelledTorqueInATrot) {
+  const DisturbedTrot a = RunDisturbedTrot(WithoutReferenceFeedback());
+  const DisturbedTrot b = RunDisturbedTrot(ConvexMpcConfig{});
+  std::printf("disturbed trot 0.5 m/s, MIT weights: without / with reference feedback: vx %.3f / %.3f m/s, pitch "
+              "%.4f / %.4f rad, yaw %.4f / %.4f rad, lateral %.3f / %.3f m\n",
+              a.mean_vx, b.mean_vx, a.mean_pitch, b.mean_pitch, a.final_yaw, b.final_yaw, a.lateral_m, b.lateral_m);
+  EXPECT_NEAR(b.mean_vx, 0.5, 0.025);
+  EXPECT_LT(std::abs(b.mean_pitch), 0.02);
+  EXPECT_LT(std::abs(b.final_yaw), 0.05);
+  EXPECT_LT(std::abs(b.lateral_m), 0.05);
+  // The disturbance matters without the feedback (so the figures above show what the feedback does).
+  EXPECT_GT(std::abs(a.mean_pitch), 3 * std::abs(b.mean_pitch) + 0.01);
 }
 
 }  // namespace
