@@ -38,10 +38,6 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_e2e_test(e2e_stand Stand 180)
     tvmpc_e2e_test(e2e_trot Trot 240)
     tvmpc_e2e_test(e2e_trot_convex TrotConvex 240)
-    # The convex baseline overshoots the commanded distance (+27 %) and drifts sideways (0.31 m): issue 8's
-    # criteria are not met by the baseline yet. The test stays as written and runnable (`ctest -L known_failing`);
-    # deploy/setup --test lists and excludes this label from the gate.
-    set_property(TEST e2e_trot_convex APPEND PROPERTY LABELS known_failing)
     tvmpc_e2e_test(e2e_turn Turn 240)
     tvmpc_e2e_test(e2e_bound Bound 180)
     tvmpc_e2e_test(e2e_pronk Pronk 180)
