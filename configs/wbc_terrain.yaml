@@ -3,8 +3,11 @@
 # with two keys changed:
 #   safety.max_tilt_rad 0.8 (the commander's fall tilt), since 0.5 rad trips below a commanded 30 deg roll
 #     (measured: tilt_limit at 6.75 s in paper_roll30) and leaves 0.06 rad over the slope's 0.44 rad;
-#   balance.mu 0.6 (the WBIC pyramids' mu in every mode, = the slope's mu, as the planner uses), since 0.4 < tan 25 deg
-#     = 0.47 cannot hold the trunk on the 25 deg slope with plane-frame pyramids (0.5 measured worse: fall at 4.7 s).
+#   balance.mu 0.42 (the WBIC pyramids' mu in every mode) = 0.6 / sqrt(2): the pyramid inscribed in the slope's Coulomb
+#     cone (mu 0.6), as the planner gets it from the scenario. The plane-frame pyramid reaches sqrt(2) mu at its corners;
+#     0.4 with the fall line along a pyramid axis cannot hold the trunk (0.4 < tan 25 deg = 0.47), and the slope is laid
+#     diagonally so that the corners take the downhill load (configs/terrain/slope25.yaml). Flat ground (mu 0.8) is
+#     unaffected.
 # tests/e2e/test_paper.py checks that it differs from wbc_with_planner.yaml in exactly these two keys.
 robot_model:
   urdf_file: robot/mini_cheetah.urdf
@@ -40,7 +43,7 @@ lie_down:
 balance:
   weight_floating_base: 1000.0   # WBIC base weight in balance stand (MIT)
   default_body_height_m: 0.30    # used while HighCmd_.body_height <= 0
-  mu: 0.6                        # 0.4 in wbc_with_planner.yaml; the slope's own mu (tan 25 deg = 0.47)
+  mu: 0.42                       # 0.4 in wbc_with_planner.yaml; 0.6 / sqrt(2): inscribed in the slope's cone
   target_rate_m_s: 0.2           # slew rate of the trunk target (height, x, y)
   target_rate_rad_s: 0.5         # slew rate of roll / pitch / yaw targets
 

@@ -13,7 +13,7 @@ heartbeat_timeout_s: 30
 processes:
   - name: sim_bridge
     executable: sim_bridge/tvmpc_sim_bridge
-    config: configs/sim_bridge.yaml
+    config: configs/sim_bridge_slope25.yaml
     args: [--terrain, "{repo}/configs/terrain/slope25.yaml"]
     lockstep_args: [--lockstep]
   - name: state_estimator

@@ -16,7 +16,7 @@ function(tvmpc_paper_test name selector timeout)
 endfunction()
 
 if(TVMPC_BUILD_TESTS)
-  add_test(NAME e2e_paper_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paper.py WbcTerrainConfig)
+  add_test(NAME e2e_paper_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paper.py PaperConfigs)
   set_tests_properties(e2e_paper_configs PROPERTIES TIMEOUT 60 LABELS unit)
   add_test(NAME e2e_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_configs.py)
   set_tests_properties(e2e_configs PROPERTIES TIMEOUT 60 LABELS unit
@@ -45,8 +45,8 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_paper_test(e2e_paper_slope25 Slope25 300)
     tvmpc_paper_test(e2e_paper_v_valley35 VValley35 300)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
-    # The slope falls in the whole stack (feet slip, docs/results.md "Simbody runs"): runnable with
-    # `ctest -L known_failing`, excluded from the gate like e2e_trot_convex.
+    # The slope completes without a fall but drifts downhill (velocity RMS 0.129 > 0.12 m/s, docs/results.md
+    # "Simbody runs"): runnable with `ctest -L known_failing`, excluded from the gate like e2e_trot_convex.
     set_property(TEST e2e_paper_slope25 APPEND PROPERTY LABELS known_failing)
   endif()
 endif()

@@ -4,7 +4,7 @@ composition deploy/compositions/paper_<name>.yaml in lockstep with its scenario,
 commander's summary: success, no fall, and the tracking bounds stated per class (orientation RMS
 against the plane-aligned or commanded roll/pitch, body-frame velocity RMS against the command,
 distance against the integral of the commanded speed). Select one class per CTest entry:
-test_paper.py Slope25, VValley35, Roll30, WbcTerrainConfig."""
+test_paper.py Slope25, VValley35, Roll30, PaperConfigs."""
 
 import unittest
 
@@ -86,14 +86,20 @@ class Roll30(PaperCase):
         self.assertLess(s["max_tilt_rad"], 0.8)
 
 
-class WbcTerrainConfig(unittest.TestCase):
-    """configs/wbc_terrain.yaml is configs/wbc_with_planner.yaml with exactly the two documented keys."""
+class PaperConfigs(unittest.TestCase):
+    """The configs the paper compositions use instead of the services' own differ from them in exactly the
+    documented keys (configs/wbc_terrain.yaml, configs/sim_bridge_slope25.yaml)."""
 
-    def test_differs_in_tilt_limit_and_mu_only(self):
+    def test_wbc_terrain_changes_tilt_limit_and_mu_only(self):
         base, derived = load("wbc_with_planner.yaml"), load("wbc_terrain.yaml")
         self.assertEqual(differences(base, derived), ["balance.mu", "safety.max_tilt_rad"])
         self.assertEqual(derived["safety"]["max_tilt_rad"], 0.8)
-        self.assertEqual(derived["balance"]["mu"], 0.6)
+        self.assertEqual(derived["balance"]["mu"], 0.42)  # 0.6 / sqrt(2), to two digits
+
+    def test_sim_bridge_slope25_changes_the_start_yaw_only(self):
+        base, derived = load("sim_bridge.yaml"), load("sim_bridge_slope25.yaml")
+        self.assertEqual(differences(base, derived), ["initial.yaw_rad"])
+        self.assertAlmostEqual(derived["initial"]["yaw_rad"], 0.785398, places=6)  # 45 deg: up the diagonal slope
 
 
 if __name__ == "__main__":
