@@ -25,8 +25,8 @@ struct LeapTarget {
   double t_land_s = 0.0;     // from the trigger to landing [s]
 };
 
-// One segment of the timeline. The command is held for duration_s; velocity and yaw rate ramp
-// linearly from the previous phase's values over ramp_s (0 = step).
+// One segment of the timeline. The command is held for duration_s; velocity, yaw rate, roll and
+// pitch ramp linearly from the previous phase's values over ramp_s (0 = step).
 struct Phase {
   std::string name;
   double duration_s = 0.0;

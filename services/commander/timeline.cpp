@@ -48,6 +48,8 @@ HighCommand CommandAt(const Scenario& scenario, double t_s) {
     const double s = std::clamp((t_s - PhaseStart(scenario, index)) / p.ramp_s, 0.0, 1.0);
     c.velocity_body_m_s = prev.velocity_body_m_s + s * (p.velocity_body_m_s - prev.velocity_body_m_s);
     c.yaw_rate_rad_s = prev.yaw_rate_rad_s + s * (p.yaw_rate_rad_s - prev.yaw_rate_rad_s);
+    c.roll_rad = prev.roll_rad + s * (p.roll_rad - prev.roll_rad);
+    c.pitch_rad = prev.pitch_rad + s * (p.pitch_rad - prev.pitch_rad);
   }
   if (p.leap) {
     c.leap_trigger = true;

@@ -71,19 +71,20 @@ class VValley35(PaperCase):
 
 
 class Roll30(PaperCase):
-    """Trot at 0.3 m/s on flat ground with the body rolled +30 deg for 3 s, then -30 deg for 3 s.
-    The roll command steps (0 -> +30 -> -30 deg), so the orientation RMS includes the transients
-    (the TV-MPC takes a new command in through its horizon's tail: docs/results.md)."""
+    """Trot at 0.3 m/s on flat ground with the body rolled +30 deg for 3 s, then -30 deg for 3 s, each
+    ramped over 0.52 s. The orientation RMS is measured against the ramped command, so it includes the
+    TV-MPC's lag on the ramps (it takes a new command in through its horizon's tail: docs/results.md);
+    the held roll is tracked to ~0.004 rad."""
     composition = "paper_roll30"
-    max_rms_orientation_rad = 0.30
+    max_rms_orientation_rad = 0.22
     max_rms_velocity_m_s = 0.10
     max_distance_error_fraction = 0.2
     max_mean_lateral_drift_m = 0.1
 
     def test_trot_with_roll_plus_minus_30deg(self):
         s = self.run_and_check()
-        self.assertGreater(s["max_tilt_rad"], 0.45)  # the roll was really held near 30 deg
-        self.assertLess(s["max_tilt_rad"], 0.8)
+        self.assertGreater(s["max_tilt_rad"], 0.45)  # the roll was really held near 30 deg (0.524 rad)
+        self.assertLess(s["max_tilt_rad"], 0.62)     # and did not overshoot it by more than 0.1 rad
 
 
 class PaperConfigs(unittest.TestCase):

@@ -94,6 +94,25 @@ TEST(Timeline, PhasesAndRamp) {
   EXPECT_FALSE(CommandedAt(s, 0.5).measure);
 }
 
+TEST(Timeline, RollAndPitchRampWithTheVelocity) {
+  const Scenario s = Load(R"(
+name: roll_ramp
+phases:
+  - {name: stand_up, mode: stand_up, duration_s: 1.0}
+  - {name: walk, mode: locomotion, gait: trot, duration_s: 1.0, velocity_body_m_s: [0.3, 0, 0]}
+  - {name: roll, mode: locomotion, gait: trot, duration_s: 2.0, ramp_s: 0.5, velocity_body_m_s: [0.3, 0, 0],
+     roll_rad: 0.5, pitch_rad: -0.2}
+  - {name: back, mode: locomotion, gait: trot, duration_s: 1.0, velocity_body_m_s: [0.3, 0, 0]}
+)");
+  EXPECT_NEAR(CommandAt(s, 2.0).roll_rad, 0.0, 1e-12);      // start of the ramp
+  EXPECT_NEAR(CommandAt(s, 2.25).roll_rad, 0.25, 1e-12);    // halfway
+  EXPECT_NEAR(CommandAt(s, 2.25).pitch_rad, -0.1, 1e-12);
+  EXPECT_NEAR(CommandAt(s, 3.0).roll_rad, 0.5, 1e-12);      // held after the ramp
+  EXPECT_NEAR(CommandAt(s, 3.0).velocity_body_m_s.x(), 0.3, 1e-12);
+  EXPECT_NEAR(CommandAt(s, 4.1).roll_rad, 0.0, 1e-12);      // no ramp_s: a step
+  EXPECT_NEAR(CommandedAt(s, 2.25).roll_rad, 0.25, 1e-12);  // the metrics see the ramped command
+}
+
 // Drives the core with a trunk that does exactly what is commanded (plus optional disturbances)
 // at 500 Hz, starting at sim time t0 (the core must rebase time).
 struct ScenarioRun {
