@@ -1,7 +1,8 @@
 // tvmpc_mpc_planner: the body planner behind rt/<robot>/mpc_plan. Wiring only (config, DDS endpoints, loop); the
 // logic is PlannerCore.
 //
-// Reads body_state (every sample in --lockstep, oldest first; the newest otherwise), high_cmd and terrain (newest);
+// Reads body_state (every sample in --lockstep, oldest first; the newest otherwise), high_cmd (every sample,
+// folded by FoldCommand so that a re-send cannot erase a pending leap trigger) and terrain (newest);
 // on each plan tick (multiples of mpc_period_ticks) publishes the MpcPlan_ computed for exactly that tick.
 // No body_state yet: nothing is published. --dump-qp DIR writes the QP of every solve as DIR/qp_<tick>.json
 // (allocates: for debugging, not for timing runs). SIGINT/SIGTERM: stop, exit 0. Setup errors: exit 1 with the
@@ -64,7 +65,7 @@ int Run(const service::Options& options, const PlannerConfig& cfg, const Flags& 
 
   Inputs in;
   Outputs out;
-  msg::HighCmd cmd_msg{};
+  std::array<msg::HighCmd, 8> cmds{};
   msg::Terrain terrain_msg{};
   msg::MpcPlan plan_msg{};
   std::array<msg::BodyState, kBodyBatch> bodies{};
@@ -111,7 +112,10 @@ int Run(const service::Options& options, const PlannerConfig& cfg, const Flags& 
   while (!shutdown.requested()) {
     size_t tokens[2];
     waitset.Wait(kWaitNs, tokens, 2);
-    if (cmd_reader.TakeLatest(&cmd_msg)) in.command = FromMsg(cmd_msg);
+    for (size_t n = 0; (n = cmd_reader.TakeAll(cmds.data(), cmds.size())) > 0;) {
+      for (size_t i = 0; i < n; ++i) FoldCommand(FromMsg(cmds[i]), &in.command);
+      if (n < cmds.size()) break;
+    }
     if (terrain_reader.TakeLatest(&terrain_msg)) in.terrain = FromMsg(terrain_msg, cfg.friction_mu);
     if (flags.lockstep) {
       size_t n = 0;

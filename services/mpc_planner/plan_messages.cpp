@@ -90,6 +90,18 @@ CommandInput FromMsg(const msg::HighCmd& m) {
   return c;
 }
 
+void FoldCommand(const CommandInput& sample, CommandInput* current) {
+  const bool keep = current->valid && current->mode == CommandMode::kLeap && current->leap.trigger &&
+                    sample.mode == CommandMode::kLeap && !sample.leap.trigger;
+  const LeapInput leap = current->leap;
+  const std::uint64_t sequence = current->sequence;
+  *current = sample;
+  if (keep) {
+    current->leap = leap;
+    current->sequence = sequence;
+  }
+}
+
 TerrainInput FromMsg(const msg::Terrain& m, double default_mu) {
   TerrainInput t;
   if (m.num_planes < 1 || m.num_planes > msg::kMaxTerrainPlanes) return t;

@@ -10,6 +10,11 @@ namespace tvmpc::planner {
 
 BodyInput FromMsg(const msg::BodyState& m);
 CommandInput FromMsg(const msg::HighCmd& m);
+// Commands are read newest-first, but a leap trigger is a one-shot pulse: folding the samples of a batch oldest
+// first, a newer leap-mode sample without the trigger keeps a trigger (with its sequence and leap parameters)
+// that is still pending, so that a re-send arriving before the next plan tick cannot erase it. The planner takes
+// a trigger once per sequence, so the kept one is not taken twice.
+void FoldCommand(const CommandInput& sample, CommandInput* current);
 TerrainInput FromMsg(const msg::Terrain& m, double default_mu);
 
 // Fills every field of the MpcPlan_ (entries beyond the horizon are zero). Durations that never end are −1.

@@ -87,6 +87,40 @@ class Roll30(PaperCase):
         self.assertLess(s["max_tilt_rad"], 0.62)     # and did not overshoot it by more than 0.1 rad
 
 
+class FastTurn(unittest.TestCase):
+    """Trot turning in place at 3 rad/s for 4 s (ramped over 1 s), then in stance a roll oscillation of
+    +-15 deg every 0.3 s (paper motion 4). The heading change is measured over the turn phase."""
+
+    def test_turn_at_3_rad_s_then_roll_oscillation(self):
+        s = run_scenario(self, "paper_fast_turn", "paper_fast_turn", timeout_s=300)
+        self.assertEqual(s["planner"], "tv_mpc")
+        self.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
+        self.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
+        self.assertEqual(s["safety_events"], 0)
+        commanded = s["commanded_heading_change_rad"]
+        self.assertGreater(commanded, 10.0)  # 3 rad/s over 4 s less the 1 s ramp: 10.5 rad
+        self.assertLess(abs(s["heading_change_rad"] - commanded) / commanded, 0.15,
+                        f"turned {s['heading_change_rad']:.2f} rad of {commanded:.2f} rad")
+        self.assertLess(s["rms_orientation_error_rad"], 0.05)  # roll/pitch held level while spinning
+        self.assertLess(s["distance_m"], 0.2)                   # in place
+        self.assertTrue(s["success"])
+        self.assertEqual(s["launcher_exit_code"], 0)
+
+
+class Leap(unittest.TestCase):
+    """Leap from the floor onto the platform 0.2 m higher tilted 20 deg (paper motion 3): the target CoM
+    is 0.29 m above the plane point (0.5, 0, 0.2), 0.40 m ahead of the start; then balance on it.
+    Not met yet (known_failing): the push-off is torque/speed limited, the legs' swing in flight pitches
+    the trunk nose-down (the SRBM has no leg inertia), and the landing fails (docs/results.md)."""
+
+    def test_leap_onto_the_tilted_platform(self):
+        s = run_scenario(self, "paper_leap", "paper_leap", timeout_s=300)
+        self.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
+        self.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
+        self.assertLess(abs(s["distance_m"] - 0.40), 0.1, f"moved {s['distance_m']:.2f} m of 0.40 m")
+        self.assertTrue(s["success"])
+
+
 class PaperConfigs(unittest.TestCase):
     """The configs the paper compositions use instead of the services' own differ from them in exactly the
     documented keys (configs/wbc_terrain.yaml, configs/sim_bridge_slope25.yaml)."""

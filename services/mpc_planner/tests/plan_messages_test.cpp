@@ -121,5 +121,46 @@ TEST(PlanMessages, PlanLayout) {
   EXPECT_EQ(m.stats.status, 1);
 }
 
+// The commander re-sends a leap command 20 ms after the trigger without it; read newest-first, the trigger was lost
+// (the leap never happened in one of three Simbody runs). Folded oldest first, it stays pending.
+TEST(PlanMessages, FoldingKeepsAPendingLeapTriggerAcrossResends) {
+  CommandInput current;
+  CommandInput trigger;
+  trigger.valid = true;
+  trigger.sequence = 8;
+  trigger.mode = CommandMode::kLeap;
+  trigger.leap.trigger = true;
+  trigger.leap.target_position = Eigen::Vector3d(0.4, 0, 0.47);
+  CommandInput resend = trigger;
+  resend.sequence = 9;
+  resend.leap.trigger = false;
+  FoldCommand(trigger, &current);
+  FoldCommand(resend, &current);
+  EXPECT_TRUE(current.leap.trigger);
+  EXPECT_EQ(current.sequence, 8u) << "the trigger's sequence: the planner takes it once";
+  EXPECT_EQ(current.leap.target_position, trigger.leap.target_position);
+  // Leaving leap mode drops it; a new trigger replaces it.
+  CommandInput balance = resend;
+  balance.sequence = 10;
+  balance.mode = CommandMode::kStand;
+  FoldCommand(balance, &current);
+  EXPECT_FALSE(current.leap.trigger);
+  EXPECT_EQ(current.sequence, 10u);
+  CommandInput again = trigger;
+  again.sequence = 11;
+  FoldCommand(again, &current);
+  FoldCommand(resend, &current);
+  EXPECT_TRUE(current.leap.trigger);
+  EXPECT_EQ(current.sequence, 11u);
+  // Without a pending trigger a sample simply replaces the command.
+  CommandInput walk;
+  walk.valid = true;
+  walk.sequence = 12;
+  walk.mode = CommandMode::kLocomotion;
+  FoldCommand(walk, &current);
+  EXPECT_EQ(current.mode, CommandMode::kLocomotion);
+  EXPECT_FALSE(current.leap.trigger);
+}
+
 }  // namespace
 }  // namespace tvmpc::planner
