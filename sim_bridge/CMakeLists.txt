@@ -15,8 +15,8 @@ target_compile_definitions(tvmpc_sim_bridge PRIVATE TVMPC_SOURCE_DIR="${PROJECT_
 tvmpc_warnings(tvmpc_sim_bridge)
 
 if(TVMPC_BUILD_BENCHMARKS)
-  add_executable(sim_bench bench/sim_bench.cpp)
-  target_link_libraries(sim_bench PRIVATE tvmpc_sim)
+  add_executable(sim_bench bench/sim_bench.cpp bench/recording_replay.cpp)
+  target_link_libraries(sim_bench PRIVATE tvmpc_sim nlohmann_json::nlohmann_json)
   target_compile_definitions(sim_bench PRIVATE TVMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   tvmpc_warnings(sim_bench)
 endif()

@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sim_bridge/contact_model.hpp"
@@ -59,24 +60,45 @@ struct PairEval {
   ContactForceResult force;
 };
 
+// Pose and velocity of one contact-carrying body, read from the State once per force evaluation (each
+// MobilizedBody query is a cache lookup through Simbody's type-erased State; the station formulas below are
+// the ones of MobilizedBody::findStation*, so results are bit-identical to querying per station).
+struct BodyKinematics {
+  const st::Transform* X_GB = nullptr;
+  const st::SpatialVec* V_GB = nullptr;  // (angular, origin linear) velocity in G
+};
+
 struct Model {
   const SimbodyRobot* robot;
   const Terrain* terrain;
   const ForceInputs* inputs;
   const std::vector<ContactPair>* pairs;
+  std::vector<st::MobilizedBodyIndex> contact_bodies;  // distinct bodies carrying contact spheres
+  std::vector<int> sphere_body_slot;                    // sphere -> index into contact_bodies
 
-  void Evaluate(const st::State& s, const ContactPair& pair, PairEval* e) const {
+  // Fills out[0 .. contact_bodies.size()) from a state realized to Velocity stage or later.
+  void ReadBodies(const st::State& s, BodyKinematics* out) const {
+    for (size_t b = 0; b < contact_bodies.size(); ++b) {
+      const st::MobilizedBody& body = robot->matter.getMobilizedBody(contact_bodies[b]);
+      out[b].X_GB = &body.getBodyTransform(s);
+      out[b].V_GB = &body.getBodyVelocity(s);
+    }
+  }
+
+  void Evaluate(const BodyKinematics& bk, const ContactPair& pair, PairEval* e) const {
     const ContactSphere& sp = robot->spheres[pair.sphere];
     const TerrainSurface& surface = terrain->surfaces[pair.surface];
-    const st::MobilizedBody& body = robot->matter.getMobilizedBody(sp.body);
-    const st::Vec3 c_W = body.findStationLocationInGround(s, sp.center_B);
+    const st::Transform& X_GB = *bk.X_GB;
+    const st::Vec3 c_W = X_GB * sp.center_B;
     SurfaceContact g;
     e->touching = SphereSurfaceContact(surface, ToEigen(c_W), sp.radius_m, &g);
     e->force = ContactForceResult();
     if (!e->touching) return;
     const st::Vec3 n = ToVec3(g.normal_W);
-    e->station_B = body.findStationAtGroundPoint(s, ToVec3(g.point_W));
-    const st::Vec3 v = body.findStationVelocityInGround(s, e->station_B);
+    e->station_B = ~X_GB * ToVec3(g.point_W);
+    const st::Vec3& w = (*bk.V_GB)[0];
+    const st::Vec3& v_o = (*bk.V_GB)[1];
+    const st::Vec3 v = v_o + w % (X_GB.R() * e->station_B);
     const double vn = st::dot(v, n);
     e->kin.depth_m = g.depth_m;
     e->kin.depth_rate_m_s = -vn;
@@ -84,7 +106,7 @@ struct Model {
     e->kin.v_t_W = ToEigen(v - vn * n);
     e->kin.anchored = pair.anchored;
     if (pair.anchored) {
-      st::Vec3 stretch = body.findStationLocationInGround(s, pair.material_B) - pair.anchor_W;
+      st::Vec3 stretch = X_GB * pair.material_B - pair.anchor_W;
       stretch -= st::dot(stretch, n) * n;
       e->kin.stretch_W = ToEigen(stretch);
     } else {
@@ -94,43 +116,57 @@ struct Model {
   }
 };
 
+// Body kinematics of every contact body at most; the robot has a handful (trunk + shanks).
+constexpr int kMaxContactBodies = 16;
+
+// q and u slots of the 12 joints in the matter subsystem's q/u vectors (fixed once the model is built).
+struct JointSlots {
+  std::array<int, kNumJoints> q{};
+  std::array<int, kNumJoints> u{};
+};
+
 class ActuatorForce : public st::Force::Custom::Implementation {
  public:
-  explicit ActuatorForce(Model m) : m_(m) {}
+  ActuatorForce(Model m, const JointSlots* slots) : m_(std::move(m)), slots_(slots) {}
   void calcForce(const st::State& s, st::Vector_<st::SpatialVec>&, st::Vector_<st::Vec3>&,
                  st::Vector& mobility) const override {
     const ForceInputs& in = *m_.inputs;
     const double since = s.getTime() - in.blend_start_s;
     const double alpha = in.blend_s > 0.0 && since < in.blend_s ? std::max(0.0, since / in.blend_s) : 1.0;
+    const st::Vector& q_all = m_.robot->matter.getQ(s);
+    const st::Vector& u_all = m_.robot->matter.getU(s);
     for (int j = 0; j < kNumJoints; ++j) {
-      const st::MobilizedBody::Pin& pin = m_.robot->joints[j];
-      const double q = pin.getOneQ(s, 0);
-      const double qd = pin.getOneU(s, 0);
+      const double q = q_all[slots_->q[j]];
+      const double qd = u_all[slots_->u[j]];
       double motor = MotorTorque(in.command[j], in.damping, q, qd, j, in.motor);
       if (alpha < 1.0) {
         motor = alpha * motor + (1.0 - alpha) * MotorTorque(in.previous[j], in.previous_damping, q, qd, j, in.motor);
       }
-      const double tau = motor + JointFrictionTorque(qd, j, in.motor);
-      pin.applyOneMobilityForce(s, 0, tau, mobility);
+      mobility[slots_->u[j]] += motor + JointFrictionTorque(qd, j, in.motor);
     }
   }
   st::Real calcPotentialEnergy(const st::State&) const override { return 0.0; }
 
  private:
   Model m_;
+  const JointSlots* slots_;
 };
 
 class ContactForce : public st::Force::Custom::Implementation {
  public:
-  explicit ContactForce(Model m) : m_(m) {}
+  explicit ContactForce(Model m) : m_(std::move(m)) {}
   void calcForce(const st::State& s, st::Vector_<st::SpatialVec>& body_forces, st::Vector_<st::Vec3>&,
                  st::Vector&) const override {
+    std::array<BodyKinematics, kMaxContactBodies> bodies;
+    m_.ReadBodies(s, bodies.data());
     PairEval e;
     for (const ContactPair& pair : *m_.pairs) {
-      m_.Evaluate(s, pair, &e);
+      const int slot = m_.sphere_body_slot[pair.sphere];
+      m_.Evaluate(bodies[slot], pair, &e);
       if (e.force.normal_force_n <= 0.0) continue;
-      const st::MobilizedBody& body = m_.robot->matter.getMobilizedBody(m_.robot->spheres[pair.sphere].body);
-      body.applyForceToBodyPoint(s, e.station_B, ToVec3(e.force.f_W), body_forces);
+      // MobilizedBody::applyForceToBodyPoint, with the rotation already at hand.
+      const st::Vec3 f = ToVec3(e.force.f_W);
+      body_forces[m_.contact_bodies[slot]] += st::SpatialVec((bodies[slot].X_GB->R() * e.station_B) % f, f);
     }
     const ForceInputs& in = *m_.inputs;
     if (s.getTime() < in.push_end_s) {
@@ -138,10 +174,12 @@ class ContactForce : public st::Force::Custom::Implementation {
     }
   }
   st::Real calcPotentialEnergy(const st::State& s) const override {
+    std::array<BodyKinematics, kMaxContactBodies> bodies;
+    m_.ReadBodies(s, bodies.data());
     double energy = 0.0;
     PairEval e;
     for (const ContactPair& pair : *m_.pairs) {
-      m_.Evaluate(s, pair, &e);
+      m_.Evaluate(bodies[m_.sphere_body_slot[pair.sphere]], pair, &e);
       if (e.touching) energy += ContactElasticEnergy(e.kin, m_.inputs->contact);
     }
     return energy;
@@ -158,6 +196,7 @@ struct SimCore::Impl {
   ForceInputs inputs;
   std::vector<ContactPair> pairs;
   Model model{};
+  JointSlots slots;
   std::unique_ptr<st::Integrator> integrator;
   std::array<JointCommand, kNumJoints> pending{};  // latest accepted command, applied at the next Step
   bool inputs_changed = true;
@@ -176,15 +215,17 @@ struct SimCore::Impl {
   // to the friction cap, lift-off releases. The spring force is unchanged by the re-basing, so the
   // integrator sees a continuous force.
   void UpdateAnchors(const st::State& s, const Terrain& terrain) {
+    std::array<BodyKinematics, kMaxContactBodies> bodies;
+    model.ReadBodies(s, bodies.data());
     PairEval e;
     for (ContactPair& pair : pairs) {
-      model.Evaluate(s, pair, &e);
+      const BodyKinematics& bk = bodies[model.sphere_body_slot[pair.sphere]];
+      model.Evaluate(bk, pair, &e);
       if (!e.touching || e.force.normal_force_n <= 0.0) {
         pair.anchored = false;
         continue;
       }
-      const st::MobilizedBody& body = robot->matter.getMobilizedBody(robot->spheres[pair.sphere].body);
-      const st::Vec3 p_c = body.findStationLocationInGround(s, e.station_B);
+      const st::Vec3 p_c = *bk.X_GB * e.station_B;
       Eigen::Vector3d stretch = Eigen::Vector3d::Zero();
       if (pair.anchored) {
         stretch = UpdateAnchorStretch(e.kin.stretch_W, e.force.normal_force_n,
@@ -213,11 +254,27 @@ SimCore::SimCore(const SimConfig& config, const Terrain& terrain)
   if (config.rotors.enabled) {
     AddRotors(config.rotors.gear_ratio, config.rotors.spin_inertia_kg_m2, config.rotors.transverse_inertia_kg_m2, &r);
   }
-  im.model = Model{im.robot.get(), &terrain_, &im.inputs, &im.pairs};
+  im.model = Model{im.robot.get(), &terrain_, &im.inputs, &im.pairs, {}, {}};
+  for (const ContactSphere& sp : r.spheres) {
+    int slot = 0;
+    while (slot < static_cast<int>(im.model.contact_bodies.size()) && im.model.contact_bodies[slot] != sp.body) ++slot;
+    if (slot == static_cast<int>(im.model.contact_bodies.size())) im.model.contact_bodies.push_back(sp.body);
+    im.model.sphere_body_slot.push_back(slot);
+  }
+  if (im.model.contact_bodies.size() > static_cast<size_t>(kMaxContactBodies)) {
+    throw std::runtime_error(config.urdf_file + ": more than 16 bodies carry contact spheres");
+  }
   st::Force::Gravity(r.forces, r.matter, -st::ZAxis, config.gravity_m_s2);
-  st::Force::Custom(r.forces, new ActuatorForce(im.model));
+  st::Force::Custom(r.forces, new ActuatorForce(im.model, &im.slots));
   st::Force::Custom(r.forces, new ContactForce(im.model));
   r.system.realizeTopology();
+  {
+    const st::State& s = r.system.getDefaultState();  // Model stage: q/u slots are final
+    for (int j = 0; j < kNumJoints; ++j) {
+      im.slots.q[j] = r.joints[j].getFirstQIndex(s);
+      im.slots.u[j] = r.joints[j].getFirstUIndex(s);
+    }
+  }
   if (config.integrator.method == IntegratorMethod::kCpodes) {
     im.integrator = std::make_unique<st::CPodesIntegrator>(r.system, st::CPodes::BDF, st::CPodes::Newton);
   } else {
@@ -444,9 +501,11 @@ void SimCore::GetGroundTruth(GroundTruthOutput* out) const {
   }
   out->other_contact_force_W.setZero();
   out->other_contacts = 0;
+  std::array<BodyKinematics, kMaxContactBodies> bodies;
+  im.model.ReadBodies(s, bodies.data());
   PairEval e;
   for (const ContactPair& pair : im.pairs) {
-    im.model.Evaluate(s, pair, &e);
+    im.model.Evaluate(bodies[im.model.sphere_body_slot[pair.sphere]], pair, &e);
     if (e.force.normal_force_n <= 0.0) continue;
     const int foot = r.spheres[pair.sphere].foot;
     if (foot >= 0) {
@@ -466,7 +525,15 @@ void SimCore::GetGroundTruth(GroundTruthOutput* out) const {
 }
 
 IntegratorStats SimCore::integrator_stats() const {
-  return {impl_->integrator->getNumStepsTaken(), impl_->integrator->getNumRealizations(), impl_->failures};
+  const st::Integrator& integ = *impl_->integrator;
+  IntegratorStats stats;
+  stats.steps_taken = integ.getNumStepsTaken();
+  stats.realizations = integ.getNumRealizations();
+  stats.error_test_failures = integ.getNumErrorTestFailures();
+  stats.convergence_failures = integ.getNumConvergenceTestFailures();
+  stats.iterations = integ.getNumIterations();
+  stats.failures = impl_->failures;
+  return stats;
 }
 
 }  // namespace tvmpc::sim

@@ -67,8 +67,11 @@ struct CommandCounters {
 
 struct IntegratorStats {
   int64_t steps_taken = 0;
-  int64_t realizations = 0;
-  int64_t failures = 0;
+  int64_t realizations = 0;           // every evaluation of the equations of motion (Jacobian columns included)
+  int64_t error_test_failures = 0;    // rejected internal steps
+  int64_t convergence_failures = 0;   // Newton iterations that did not converge
+  int64_t iterations = 0;             // Newton iterations
+  int64_t failures = 0;               // Step() calls that returned kIntegratorFailed
 };
 
 enum class StepStatus : uint8_t { kOk = 0, kIntegratorFailed };

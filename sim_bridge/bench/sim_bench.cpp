@@ -4,8 +4,16 @@
 //   a 1 Hz hip sway, what a controller does), for each integrator setting; plus the deviation of each
 //   variant's trunk trajectory from a tight-accuracy reference run (CPodes, accuracy 1e-5).
 // RTF is simulated time / CPU time of this process (wall-clock RTF in brackets; the machine is shared).
+// Replay mode: the low_cmd stream of a recorded closed-loop run (deploy/launch ... --record FILE.jsonl) is
+// fed open-loop to SimCore tick by tick (the bridge's order: Sense, SubmitCommand, Step), from the default
+// config (configs/sim_bridge.yaml, folded start on flat ground, as the sim_trot composition). Prints CPU
+// seconds per simulated second, internal steps / realizations / rejected steps per tick, and the largest
+// trunk position difference from the recorded ground truth (0 when the physics code is unchanged: the
+// replay is bit-identical) and from a tight-accuracy replay (CPodes 1e-5, only with --reference).
 // Figures are recorded in docs/simulator.md.
 // Usage: sim_bench [seconds_of_sim_time=4]
+//        sim_bench --replay FILE.jsonl [--seconds S] [--reference] [--accuracy A ...]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "sim_bridge/bench/recording_replay.hpp"
 #include "sim_bridge/sim_core.hpp"
 
 namespace {
@@ -85,7 +94,7 @@ Result Run(const SimConfig& base, const Variant& v, bool sway, int ticks) {
   return r;
 }
 
-double MaxDeviation(const Result& a, const Result& ref) {
+double MaxTrunkDeviation(const Result& a, const Result& ref) {
   double worst = 0.0;
   for (size_t i = 0; i < std::min(a.trunk.size(), ref.trunk.size()); ++i) {
     worst = std::max(worst, (a.trunk[i] - ref.trunk[i]).norm());
@@ -93,9 +102,116 @@ double MaxDeviation(const Result& a, const Result& ref) {
   return worst;
 }
 
+struct ReplayResult {
+  double cpu_s = 0.0;
+  int ticks = 0;
+  tvmpc::sim::IntegratorStats stats;
+  std::vector<Eigen::Vector3d> trunk;  // every tick, after Step (trunk position of tick k + 1)
+};
+
+ReplayResult Replay(const SimConfig& c, const tvmpc::sim::bench::Recording& rec, int ticks) {
+  SimCore sim(c, tvmpc::sim::LoadTerrain(c.terrain_file));
+  ReplayResult r;
+  tvmpc::sim::LowStateOutput ls;
+  tvmpc::sim::GroundTruthOutput gt;
+  r.trunk.reserve(static_cast<size_t>(ticks));
+  const double cpu0 = CpuSeconds();
+  for (int k = 0; k < ticks; ++k) {
+    sim.Sense(&ls);  // the bridge publishes low_state and ground truth every tick
+    sim.GetGroundTruth(&gt);
+    if (k > 0) r.trunk.push_back(gt.position_W);
+    if (rec.has_command[static_cast<size_t>(k)]) sim.SubmitCommand(rec.commands[static_cast<size_t>(k)]);
+    if (sim.Step() != tvmpc::sim::StepStatus::kOk) {
+      std::fprintf(stderr, "replay: integrator failed at tick %d\n", k);
+      break;
+    }
+    r.ticks = k + 1;
+  }
+  sim.GetGroundTruth(&gt);
+  r.trunk.push_back(gt.position_W);
+  r.cpu_s = CpuSeconds() - cpu0;
+  r.stats = sim.integrator_stats();
+  return r;
+}
+
+// Largest |a - b| over the ticks both have (b may hold NaN for ticks not recorded); trunk[i] is tick i + 1.
+double MaxDeviation(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, size_t b_offset) {
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size() && i + b_offset < b.size(); ++i) {
+    if (b[i + b_offset].allFinite()) worst = std::max(worst, (a[i] - b[i + b_offset]).norm());
+  }
+  return worst;
+}
+
+int RunReplay(const std::string& path, double seconds, bool reference, const std::vector<double>& accuracies) {
+  const SimConfig base = tvmpc::sim::LoadSimConfig(std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml");
+  const int max_ticks = static_cast<int>(std::min(seconds / base.time.tick_s + 0.5, 1e8));
+  const tvmpc::sim::bench::Recording rec = tvmpc::sim::bench::LoadRecording(path, max_ticks);
+  const int ticks = std::min<int>(max_ticks, static_cast<int>(rec.commands.size()));
+  const double sim_s = ticks * base.time.tick_s;
+  const int first = static_cast<int>(std::find(rec.has_command.begin(), rec.has_command.end(), true) -
+                                     rec.has_command.begin());
+  if (first > 0) {
+    std::printf("note: the recording has no low_cmd before tick %d (recorder joined late): the replay is not the "
+                "recorded run, its deviation from the recording is not a physics check\n",
+                first);
+  }
+  std::printf("sim_bench replay of %s: %d ticks (%.2f s of sim time), default config (cpodes %.0e); CPU s per "
+              "simulated s (RTF = its inverse)\n",
+              path.c_str(), ticks, sim_s, base.integrator.accuracy);
+  ReplayResult ref;
+  if (reference) {
+    SimConfig c = base;
+    c.integrator.accuracy = 1e-5;
+    ref = Replay(c, rec, ticks);
+    std::printf("  %-22s CPU %.3f s/s (RTF %.2fx)\n", "reference cpodes 1e-5", ref.cpu_s / sim_s, sim_s / ref.cpu_s);
+  }
+  std::vector<double> acc = accuracies;
+  if (acc.empty()) acc.push_back(base.integrator.accuracy);
+  for (double a : acc) {
+    SimConfig c = base;
+    c.integrator.accuracy = a;
+    const ReplayResult r = Replay(c, rec, ticks);
+    const double per_tick = 1.0 / std::max(1, r.ticks);
+    char name[64];
+    std::snprintf(name, sizeof(name), "cpodes %.0e%s", a, a == base.integrator.accuracy ? " (config)" : "");
+    std::printf("  %-22s CPU %.3f s/s (RTF %.2fx)  per tick: steps %.2f, realizations %.1f, rejected steps %.2f, "
+                "Newton failures %.2f; max trunk deviation from the recording %.2e m",
+                name, r.cpu_s / sim_s, sim_s / r.cpu_s, r.stats.steps_taken * per_tick,
+                r.stats.realizations * per_tick, r.stats.error_test_failures * per_tick,
+                r.stats.convergence_failures * per_tick, MaxDeviation(r.trunk, rec.trunk_position, 1));
+    if (reference) std::printf(", from the 1e-5 reference %.2e m", MaxDeviation(r.trunk, ref.trunk, 0));
+    std::printf("\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--replay") {
+    if (argc < 3) {
+      std::fprintf(stderr, "usage: sim_bench --replay FILE.jsonl [--seconds S] [--reference] [--accuracy A ...]\n");
+      return 2;
+    }
+    double seconds = 1e9;
+    bool reference = false;
+    std::vector<double> accuracies;
+    for (int i = 3; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--seconds" && i + 1 < argc) {
+        seconds = std::atof(argv[++i]);
+      } else if (arg == "--reference") {
+        reference = true;
+      } else if (arg == "--accuracy" && i + 1 < argc) {
+        accuracies.push_back(std::atof(argv[++i]));
+      } else {
+        std::fprintf(stderr, "sim_bench: unknown argument %s\n", arg.c_str());
+        return 2;
+      }
+    }
+    return RunReplay(argv[2], seconds, reference, accuracies);
+  }
   const double seconds = argc > 1 ? std::atof(argv[1]) : 4.0;
   const SimConfig base = tvmpc::sim::LoadSimConfig(std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml");
   const int ticks = static_cast<int>(seconds / base.time.tick_s);
@@ -113,7 +229,9 @@ int main(int argc, char** argv) {
     };
   };
   const std::vector<Variant> variants = {
-      {"cpodes 1e-3 (default)", integ(IntegratorMethod::kCpodes, 1e-3, false)},
+      {"cpodes 1e-3", integ(IntegratorMethod::kCpodes, 1e-3, false)},
+      {"cpodes 3e-3", integ(IntegratorMethod::kCpodes, 3e-3, false)},
+      {"cpodes 1e-2", integ(IntegratorMethod::kCpodes, 1e-2, false)},
       {"cpodes 1e-3 restart", integ(IntegratorMethod::kCpodes, 1e-3, true)},
       {"cpodes blend 0.5 ms", [&](SimConfig* c) { integ(IntegratorMethod::kCpodes, 1e-3, false)(c); c->command_blend_s = 5e-4; }},
       {"cpodes blend 1 ms", [&](SimConfig* c) { integ(IntegratorMethod::kCpodes, 1e-3, false)(c); c->command_blend_s = 1e-3; }},
@@ -136,7 +254,7 @@ int main(int argc, char** argv) {
       if (v.name.rfind("rotors", 0) == 0) {
         std::printf("  (other physics: no reference)\n");
       } else {
-        std::printf("  max trunk deviation from reference %.2e m\n", MaxDeviation(r, ref));
+        std::printf("  max trunk deviation from reference %.2e m\n", MaxTrunkDeviation(r, ref));
       }
     }
   }
