@@ -15,14 +15,18 @@ terrain:
     - {point_m: [0.0, -0.05, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.35}  # right side (y < -0.05)
     - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.35}           # 10 cm level floor between them
   leg_plane_index: [1, 0, 1, 0]   # FR, FL, HR, HL: every foot on a 35 deg side
+# Body height 0.33 m above the sides' extrapolated height at the centreline (y = 0: -0.035 m, the planner's ground
+# under the body), i.e. ~0.295 m above the floor: with 0.29 the feet on the sides (0.035-0.06 m up) left the legs
+# so short that a knee folded past its limit (2.9 rad, joint-limit safety -> damping -> fall) in 2 of 3 runs;
+# with 0.33 the knees stay below 2.4 rad (3 of 3 runs complete).
 fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
 phases:
   - {name: stand_up, mode: stand_up, duration_s: 2.5, terrain_mode: v_valley}
-  - {name: balance, mode: balance, duration_s: 1.0, body_height_m: 0.29, terrain_mode: v_valley}
-  - {name: trot_in_place, mode: locomotion, gait: trot, duration_s: 1.0, body_height_m: 0.29, terrain_mode: v_valley}
+  - {name: balance, mode: balance, duration_s: 1.0, body_height_m: 0.33, terrain_mode: v_valley}
+  - {name: trot_in_place, mode: locomotion, gait: trot, duration_s: 1.0, body_height_m: 0.33, terrain_mode: v_valley}
   - {name: along, mode: locomotion, gait: trot, duration_s: 5.0, ramp_s: 0.5, velocity_body_m_s: [0.3, 0.0, 0.0],
-     body_height_m: 0.29, terrain_mode: v_valley, measure: true}
-  - {name: stop, mode: locomotion, gait: trot, duration_s: 1.0, ramp_s: 0.5, body_height_m: 0.29,
+     body_height_m: 0.33, terrain_mode: v_valley, measure: true}
+  - {name: stop, mode: locomotion, gait: trot, duration_s: 1.0, ramp_s: 0.5, body_height_m: 0.33,
      terrain_mode: v_valley}
 success:
   no_fall: true
