@@ -47,8 +47,9 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
     tvmpc_paper_test(e2e_paper_fast_turn FastTurn 300)
     tvmpc_paper_test(e2e_paper_leap Leap 300)
-    # Not met yet (docs/results.md "Simbody runs"): the slope completes without a fall but drifts downhill
-    # (velocity RMS 0.129 > 0.12 m/s); the leap does not land on the platform. Runnable with
+    # Not met yet (docs/results.md "Simbody runs"): on the slope the trunk slides downhill during the stand-up
+    # (fall) or, when it stands, drifts downhill while walking (velocity RMS 0.129 > 0.12 m/s); the leap does not
+    # land on the platform. Runnable with
     # `ctest -L known_failing`; deploy/setup --test names them and excludes the label from the gate.
     set_property(TEST e2e_paper_slope25 e2e_paper_leap APPEND PROPERTY LABELS known_failing)
   endif()
