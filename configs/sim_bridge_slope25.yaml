@@ -15,7 +15,7 @@ time:
 
 integrator:
   method: cpodes               # cpodes (BDF, implicit) | runge_kutta_merson (explicit)
-  accuracy: 1.0e-3
+  accuracy: 3.0e-3
   max_step_s: 0.0              # 0 = only bounded by the tick
   initial_step_s: 0.0          # first step after a restart; 0 = integrator's own guess
   restart_on_command: false    # true: restart CPodes at every command change (~2.7x slower, see docs)

@@ -63,7 +63,10 @@ void WbcCore::AllowCurrentJoints() {
     if (!std::isfinite(joints_.q(j))) continue;  // the non-finite rule handles it
     joint_min_allowed_(j) = std::min(joint_min_allowed_(j), joints_.q(j) - margin);
     joint_max_allowed_(j) = std::max(joint_max_allowed_(j), joints_.q(j) + margin);
+    const auto& joint = model_.joints[static_cast<size_t>(j)];
+    settling_[static_cast<size_t>(j)] = joints_.q(j) > joint.upper_rad || joints_.q(j) < joint.lower_rad;
   }
+  settle_until_s_ = now_s_ + kSettleAfterTakeOverS;
 }
 
 void WbcCore::TightenJointAllowance() {
@@ -71,6 +74,19 @@ void WbcCore::TightenJointAllowance() {
   for (int j = 0; j < wbc::kNumJoints; ++j) {
     const auto& joint = model_.joints[static_cast<size_t>(j)];
     if (!std::isfinite(joints_.q(j))) continue;
+    // A joint taken over outside the URDF range while still sagging outwards (the controller took over
+    // mid-fall) is followed until it turns inwards, for at most kSettleAfterTakeOverS; then the rule shrinks.
+    auto& settling = settling_[static_cast<size_t>(j)];
+    if (settling) {
+      const double q = joints_.q(j), dq = joints_.dq(j);
+      const bool outwards = (q > joint.upper_rad && dq > 0.0) || (q < joint.lower_rad && dq < 0.0);
+      if (outwards && now_s_ <= settle_until_s_) {
+        joint_min_allowed_(j) = std::min(joint_min_allowed_(j), q - margin);
+        joint_max_allowed_(j) = std::max(joint_max_allowed_(j), q + margin);
+        continue;
+      }
+      settling = false;
+    }
     joint_min_allowed_(j) = std::min(joint.lower_rad - margin, std::max(joint_min_allowed_(j), joints_.q(j) - margin));
     joint_max_allowed_(j) = std::max(joint.upper_rad + margin, std::min(joint_max_allowed_(j), joints_.q(j) + margin));
   }

@@ -167,6 +167,11 @@ class WbcCore {
   // widening shrinks as they move inwards (a joint may never go further out than it was).
   Vector12d joint_min_allowed_ = Vector12d::Zero();
   Vector12d joint_max_allowed_ = Vector12d::Zero();
+  // Joints taken over outside the URDF range and still moving outwards: followed (not tripped) until they
+  // turn inwards, for at most kSettleAfterTakeOverS after the take-over.
+  static constexpr double kSettleAfterTakeOverS = 0.3;
+  std::array<bool, wbc::kNumJoints> settling_{};
+  double settle_until_s_ = 0.0;
   // Balance target
   Eigen::Vector3d target_position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_rpy_ = Eigen::Vector3d::Zero();

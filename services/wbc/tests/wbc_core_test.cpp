@@ -203,6 +203,78 @@ TEST(WbcCoreSafety, JointTakenOverOutsideTheRangeMayNotMoveFurtherOut) {
   EXPECT_EQ(out.fault_joint, 5);
 }
 
+// In lockstep the simulator runs while the robot lies passive, and the stand-up can come while the knees are still
+// sagging (3 rad/s outwards, seen in a CI run: joint-limit trip at take-over, stand_up refused). A joint taken over
+// outside the range while moving outwards is followed until it turns inwards (at most 0.3 s); then the rule holds.
+TEST(WbcCoreSafety, JointStillSaggingAtTakeOverIsFollowedUntilItTurnsInwards) {
+  WbcCore core(testing::TestWbcConfig());
+  const auto& knee = core.robot_model().joints[8];  // HR knee
+  const double margin = core.config().safety.joint_limit_margin_rad;
+  WbcOutputs out;
+  WbcInputs in = testing::StandingInputs(core.config(), 0);
+  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  double q = knee.upper_rad + 0.05;
+  in.joints.q(8) = q;
+  in.joints.dq(8) = 3.0;  // still sagging
+  HighCommandInput cmd;
+  cmd.sequence = 1;
+  cmd.mode = M::kStandUp;
+  in.new_command = &cmd;
+  core.Step(in, &out);
+  ASSERT_EQ(core.mode(), M::kStandUp);
+  in.new_command = nullptr;
+  for (uint64_t k = 1; k <= 40; ++k) {  // 80 ms more sag: 0.24 rad, beyond the 0.1 rad margin
+    in.tick = k;
+    q += 3.0 * 0.002;
+    in.joints.q(8) = q;
+    core.Step(in, &out);
+    ASSERT_EQ(out.safety_trip, SafetyCause::kNone) << "tick " << k;
+  }
+  // Turns inwards, then goes out again beyond the innermost position + margin: trips.
+  in.tick = 41;
+  in.joints.dq(8) = -1.0;
+  q -= 0.02;
+  in.joints.q(8) = q;
+  core.Step(in, &out);
+  ASSERT_EQ(out.safety_trip, SafetyCause::kNone);
+  in.tick = 42;
+  in.joints.dq(8) = 2.0;
+  in.joints.q(8) = q + 1.5 * margin;
+  core.Step(in, &out);
+  EXPECT_EQ(out.safety_trip, SafetyCause::kJointLimit);
+  EXPECT_EQ(out.fault_joint, 8);
+}
+
+TEST(WbcCoreSafety, JointSaggingOutwardsLongerThanTheSettleTimeTrips) {
+  WbcCore core(testing::TestWbcConfig());
+  const auto& knee = core.robot_model().joints[8];
+  WbcOutputs out;
+  WbcInputs in = testing::StandingInputs(core.config(), 0);
+  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  double q = knee.upper_rad + 0.05;
+  in.joints.q(8) = q;
+  in.joints.dq(8) = 1.0;
+  HighCommandInput cmd;
+  cmd.sequence = 1;
+  cmd.mode = M::kStandUp;
+  in.new_command = &cmd;
+  core.Step(in, &out);
+  in.new_command = nullptr;
+  bool tripped = false;
+  for (uint64_t k = 1; k <= 400 && !tripped; ++k) {  // keeps moving out at 1 rad/s for up to 0.8 s
+    in.tick = k;
+    q += 0.002;
+    in.joints.q(8) = q;
+    core.Step(in, &out);
+    tripped = out.safety_trip == SafetyCause::kJointLimit;
+    if (tripped) {
+      EXPECT_GT(k * 0.002, 0.3) << "not within the settle time";
+      EXPECT_LT(k * 0.002, 0.3 + 0.1 + 0.01) << "within the margin's worth of motion after it";
+    }
+  }
+  EXPECT_TRUE(tripped);
+}
+
 TEST(WbcCoreSafety, GainsAndTargetsAreClampedToConfigLimits) {
   WbcConfig cfg = testing::TestWbcConfig();
   cfg.safety.kp_max_nm_rad = 50.0;  // below the stand-up kp of 80
