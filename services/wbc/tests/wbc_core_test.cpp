@@ -135,15 +135,21 @@ TEST(WbcCoreSafety, EachFaultDampsWithItsCause) {
 // control there (stand up) is allowed, with no step in the commanded position; the allowance shrinks
 // as the joints move in, so a joint may never move further out than where it was, and once inside the
 // range the normal rule applies again.
+// Inputs of a robot lying folded at tick 0 (stand-up tests).
+WbcInputs FoldedInputs(const WbcCore& core) {
+  WbcInputs in = testing::StandingInputs(core.config(), 0);
+  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  return in;
+}
+
 TEST(WbcCoreSafety, StandUpFromJointsRestingOutsideTheRange) {
   WbcCore core(testing::TestWbcConfig());
   const auto& knee = core.robot_model().joints[2];  // FR knee
   const double margin = core.config().safety.joint_limit_margin_rad;
   const double rest = knee.upper_rad + margin + 0.15;  // sagged beyond the limit and the margin
   WbcOutputs out;
-  WbcInputs in = testing::StandingInputs(core.config(), 0);
+  WbcInputs in = FoldedInputs(core);
   in.has_body_state = false;
-  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
   in.joints.q(2) = rest;
   core.Step(in, &out);  // passive: no check
   HighCommandInput cmd;
@@ -182,8 +188,7 @@ TEST(WbcCoreSafety, JointTakenOverOutsideTheRangeMayNotMoveFurtherOut) {
   const auto& knee = core.robot_model().joints[5];  // FL knee
   const double margin = core.config().safety.joint_limit_margin_rad;
   WbcOutputs out;
-  WbcInputs in = testing::StandingInputs(core.config(), 0);
-  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  WbcInputs in = FoldedInputs(core);
   in.joints.q(5) = knee.upper_rad + 0.3;
   HighCommandInput cmd;
   cmd.sequence = 1;
@@ -211,8 +216,7 @@ TEST(WbcCoreSafety, JointStillSaggingAtTakeOverIsFollowedUntilItTurnsInwards) {
   const auto& knee = core.robot_model().joints[8];  // HR knee
   const double margin = core.config().safety.joint_limit_margin_rad;
   WbcOutputs out;
-  WbcInputs in = testing::StandingInputs(core.config(), 0);
-  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  WbcInputs in = FoldedInputs(core);
   double q = knee.upper_rad + 0.05;
   in.joints.q(8) = q;
   in.joints.dq(8) = 3.0;  // still sagging
@@ -249,8 +253,7 @@ TEST(WbcCoreSafety, JointSaggingOutwardsLongerThanTheSettleTimeTrips) {
   WbcCore core(testing::TestWbcConfig());
   const auto& knee = core.robot_model().joints[8];
   WbcOutputs out;
-  WbcInputs in = testing::StandingInputs(core.config(), 0);
-  for (int leg = 0; leg < 4; ++leg) in.joints.q.segment<3>(3 * leg) = core.config().folded_q_rad;
+  WbcInputs in = FoldedInputs(core);
   double q = knee.upper_rad + 0.05;
   in.joints.q(8) = q;
   in.joints.dq(8) = 1.0;
