@@ -99,17 +99,23 @@ TEST(LegKalmanFilter, ConvergesAndIsConsistentWithItsCovariance) {
   }
 }
 
+// Four feet at the nominal stance corners, `foot_z` below the trunk (trunk frame), trusted, at rest.
+LegMeasurement StanceFeet(double foot_z) {
+  LegMeasurement meas;
+  meas.trust = {1, 1, 1, 1};
+  for (int i = 0; i < 4; ++i) meas.p_B_foot[i] = Eigen::Vector3d(i < 2 ? 0.19 : -0.19, i % 2 ? 0.11 : -0.11, foot_z);
+  for (auto& v : meas.v_B_foot) v.setZero();
+  return meas;
+}
+
 TEST(LegKalmanFilter, FootHeightAnchorsTrunkHeightOnFlatGround) {
   KalmanParams params;
   params.use_foot_height = true;
   params.foot_radius_m = 0.02;
   LegKalmanFilter kf(params);
-  LegMeasurement meas;
-  meas.trust = {1, 1, 1, 1};
-  const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   const double height = 0.29;
-  for (int i = 0; i < 4; ++i) meas.p_B_foot[i] = Eigen::Vector3d(i < 2 ? 0.19 : -0.19, i % 2 ? 0.11 : -0.11, 0.02 - height);
-  for (auto& v : meas.v_B_foot) v.setZero();
+  LegMeasurement meas = StanceFeet(0.02 - height);
+  const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   const Eigen::Vector3d p0 = kf.InitialPosition(Eigen::Vector3d::Zero(), R, meas);
   EXPECT_NEAR(p0.z(), height, 1e-12);
   kf.Initialize(p0 + Eigen::Vector3d(0, 0, 0.03), R, meas);  // 3 cm wrong at start
@@ -124,11 +130,9 @@ TEST(LegKalmanFilter, UntrustedLegsDoNotPullTheEstimate) {
   KalmanParams params;
   params.use_foot_height = false;
   LegKalmanFilter kf(params);
-  LegMeasurement meas;
+  LegMeasurement meas = StanceFeet(-0.27);
   meas.trust = {1, 1, 1, 0};
   const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  for (int i = 0; i < 4; ++i) meas.p_B_foot[i] = Eigen::Vector3d(i < 2 ? 0.19 : -0.19, i % 2 ? 0.11 : -0.11, -0.27);
-  for (auto& v : meas.v_B_foot) v.setZero();
   kf.Initialize(Eigen::Vector3d(0, 0, 0.29), R, meas);
   // The swing leg (3) reports a wild velocity: it must barely move the trunk velocity estimate.
   meas.v_B_foot[3] = Eigen::Vector3d(2.0, -1.0, 1.5);
@@ -144,11 +148,8 @@ TEST(LegKalmanFilter, FlightWithoutContactFollowsTheBallisticTrunk) {
   params.use_foot_height = true;
   params.foot_radius_m = 0.02;
   LegKalmanFilter kf(params);
-  LegMeasurement meas;
-  meas.trust = {1, 1, 1, 1};
+  LegMeasurement meas = StanceFeet(-0.27);
   const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  for (int i = 0; i < 4; ++i) meas.p_B_foot[i] = Eigen::Vector3d(i < 2 ? 0.19 : -0.19, i % 2 ? 0.11 : -0.11, -0.27);
-  for (auto& v : meas.v_B_foot) v.setZero();
   kf.Initialize(Eigen::Vector3d(0, 0, 0.29), R, meas);
   for (int k = 0; k < 200; ++k) kf.Step(0.002, Eigen::Vector3d::Zero(), R, meas);  // settle in stance
   // Lift-off at 1 m/s forward, 2 m/s up; the legs stay folded (zero velocity relative to the trunk).

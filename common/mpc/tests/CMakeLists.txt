@@ -2,7 +2,7 @@
 tvmpc_test(mpc_tests
   SOURCES test_support.cpp srbm_test.cpp condensed_qp_test.cpp heuristics_test.cpp closed_loop_test.cpp tv_mpc_test.cpp
           no_allocation_test.cpp
-  DEPS tvmpc_mpc LABELS unit TIMEOUT 120)
+  DEPS tvmpc_mpc tvmpc_allocation_counter LABELS unit TIMEOUT 120)
 
 # The convex-MPC baseline's tests (engineer "gait"): a separate binary, it replaces operator new.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/convex_mpc_test.cpp)

@@ -142,6 +142,16 @@ WbcInputs FoldedInputs(const WbcCore& core) {
   return in;
 }
 
+// The stand-up command at the inputs' tick (the core takes the joints over); clears the command afterwards.
+void TakeOverStandUp(WbcCore* core, WbcInputs* in, WbcOutputs* out) {
+  HighCommandInput cmd;
+  cmd.sequence = 1;
+  cmd.mode = ControlMode::kStandUp;
+  in->new_command = &cmd;
+  core->Step(*in, out);
+  in->new_command = nullptr;
+}
+
 TEST(WbcCoreSafety, StandUpFromJointsRestingOutsideTheRange) {
   WbcCore core(testing::TestWbcConfig());
   const auto& knee = core.robot_model().joints[2];  // FR knee
@@ -190,13 +200,8 @@ TEST(WbcCoreSafety, JointTakenOverOutsideTheRangeMayNotMoveFurtherOut) {
   WbcOutputs out;
   WbcInputs in = FoldedInputs(core);
   in.joints.q(5) = knee.upper_rad + 0.3;
-  HighCommandInput cmd;
-  cmd.sequence = 1;
-  cmd.mode = M::kStandUp;
-  in.new_command = &cmd;
-  core.Step(in, &out);
+  TakeOverStandUp(&core, &in, &out);
   ASSERT_EQ(core.mode(), M::kStandUp);
-  in.new_command = nullptr;
   in.tick = 1;
   in.joints.q(5) = knee.upper_rad + 0.3 + 0.5 * margin;  // within the margin of where it was
   core.Step(in, &out);
@@ -220,13 +225,8 @@ TEST(WbcCoreSafety, JointStillSaggingAtTakeOverIsFollowedUntilItTurnsInwards) {
   double q = knee.upper_rad + 0.05;
   in.joints.q(8) = q;
   in.joints.dq(8) = 3.0;  // still sagging
-  HighCommandInput cmd;
-  cmd.sequence = 1;
-  cmd.mode = M::kStandUp;
-  in.new_command = &cmd;
-  core.Step(in, &out);
+  TakeOverStandUp(&core, &in, &out);
   ASSERT_EQ(core.mode(), M::kStandUp);
-  in.new_command = nullptr;
   for (uint64_t k = 1; k <= 40; ++k) {  // 80 ms more sag: 0.24 rad, beyond the 0.1 rad margin
     in.tick = k;
     q += 3.0 * 0.002;
@@ -257,12 +257,7 @@ TEST(WbcCoreSafety, JointSaggingOutwardsLongerThanTheSettleTimeTrips) {
   double q = knee.upper_rad + 0.05;
   in.joints.q(8) = q;
   in.joints.dq(8) = 1.0;
-  HighCommandInput cmd;
-  cmd.sequence = 1;
-  cmd.mode = M::kStandUp;
-  in.new_command = &cmd;
-  core.Step(in, &out);
-  in.new_command = nullptr;
+  TakeOverStandUp(&core, &in, &out);
   bool tripped = false;
   for (uint64_t k = 1; k <= 400 && !tripped; ++k) {  // keeps moving out at 1 rad/s for up to 0.8 s
     in.tick = k;
