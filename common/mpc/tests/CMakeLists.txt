@@ -4,7 +4,8 @@ tvmpc_test(mpc_tests
           no_allocation_test.cpp
   DEPS tvmpc_mpc tvmpc_allocation_counter LABELS unit TIMEOUT 120)
 
-# The convex-MPC baseline's tests (engineer "gait"): a separate binary, it replaces operator new.
+# The convex-MPC baseline's tests: a separate binary.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/convex_mpc_test.cpp)
-  tvmpc_test(convex_mpc_tests SOURCES convex_mpc_test.cpp test_support.cpp DEPS tvmpc_mpc LABELS unit TIMEOUT 60)
+  tvmpc_test(convex_mpc_tests SOURCES convex_mpc_test.cpp test_support.cpp DEPS tvmpc_mpc tvmpc_allocation_counter
+            LABELS unit TIMEOUT 60)
 endif()

@@ -3,28 +3,16 @@
 // offline standing balance on the nonlinear SRBM.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 #include <random>
 
 #include "common/mpc/convex_mpc.hpp"
 #include "common/mpc/heuristics.hpp"
 #include "common/mpc/tests/test_support.hpp"
 #include "common/qp/kkt.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "common/service/allocation_counter.hpp"
 
 namespace tvmpc::mpc {
 namespace {
@@ -210,13 +198,13 @@ TEST(ConvexMpc, NoAllocationAfterWarmUp) {
   PlannerOutput out;
   ASSERT_EQ(mpc.Update(stand, &out), PlannerStatus::kOk);
   ASSERT_EQ(mpc.Update(trot, &out), PlannerStatus::kOk);
-  const long before = g_allocations.load();
+  const int64_t before = ::tvmpc::testing::AllocationCount();
   for (int i = 0; i < 5; ++i) {
     trot.measured.position_world.z() = 0.27 + 0.005 * i;
     ASSERT_EQ(mpc.Update(trot, &out), PlannerStatus::kOk);
     ASSERT_EQ(mpc.Update(stand, &out), PlannerStatus::kOk);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(::tvmpc::testing::AllocationCount() - before, 0);
 }
 
 // Closed loop on the nonlinear SRBM: forces of the first step held for each 26 ms period (RK4, 8 substeps).
