@@ -17,7 +17,11 @@ terrain:
 # two stance feet of the trot, whose friction is nearly used up (tan 25 deg = 0.47 of mu 0.6).
 fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
 phases:
-  - {name: stand_up, mode: stand_up, duration_s: 2.5, terrain_mode: known_plane}
+# Recovery stand: the legs fold under the trunk first, while it still rests on the slope, then extend with the hips
+# turned by the trunk pitch (WBC stand_up.legs_along_gravity), so that the CoM ends over the feet. The plain stand-up
+# pulled the splayed, loaded feet inwards at the friction limit and the trunk slid downhill and tipped over its rear
+# feet (fall at the end of the stand-up in most runs).
+  - {name: stand_up, mode: recovery_stand, duration_s: 3.5, terrain_mode: known_plane}
   # Balance with the trunk aligned to the plane, given as world pitch (facing uphill) with terrain_mode flat: the
   # WBC's balance target takes HighCmd_ roll/pitch as world angles (a level target tipped the trunk over the downhill
   # feet: measured fall at 3.6 s), the planner adds them to its plane alignment only in the plane modes. Both then

@@ -29,6 +29,20 @@ JointInterpolationConfig ReadInterpolation(const config::Node& node) {
   return c;
 }
 
+LeapFlightConfig ReadLeapFlight(const config::Node& node) {
+  LeapFlightConfig c;
+  c.joint_space = node.Get<bool>("joint_space");
+  c.hold_fraction = node.Get<double>("hold_fraction");
+  node.Check(c.hold_fraction >= 0.0 && c.hold_fraction < 1.0, "hold_fraction", "0 <= fraction < 1");
+  c.settle_s = node.Get<double>("settle_s");
+  node.Check(c.settle_s >= 0.0 && c.settle_s < 1.0, "settle_s", "0 <= time < 1 [s]");
+  c.leg_extension_m = node.Get<double>("leg_extension_m");
+  node.Check(c.leg_extension_m >= 0.0 && c.leg_extension_m < 0.1, "leg_extension_m", "0 <= length < 0.1 [m]");
+  c.kp_nm_rad = Vec3(node, "kp_nm_rad", 0.0);
+  c.kd_nm_s_rad = Vec3(node, "kd_nm_s_rad", 0.0);
+  return c;
+}
+
 }  // namespace
 
 WbcConfig LoadWbcConfig(const std::string& path) {
@@ -44,7 +58,9 @@ WbcConfig LoadWbcConfig(const std::string& path) {
   const auto poses = root.Child("poses");
   c.stand_q_rad = poses.GetVector("stand_q_rad", 3);
   c.folded_q_rad = poses.GetVector("folded_q_rad", 3);
-  c.stand_up = ReadInterpolation(root.Child("stand_up"));
+  const auto stand_up = root.Child("stand_up");
+  c.stand_up = ReadInterpolation(stand_up);
+  c.stand_up.legs_along_gravity = stand_up.GetOr<bool>("legs_along_gravity", true);
   c.lie_down = ReadInterpolation(root.Child("lie_down"));
   const auto balance = root.Child("balance");
   c.balance_weight_floating_base = Positive(balance, "weight_floating_base");
@@ -72,6 +88,7 @@ WbcConfig LoadWbcConfig(const std::string& path) {
   c.safety.kd_max_nm_s_rad = Positive(safety, "kd_max_nm_s_rad");
   c.safety.damping_kd_nm_s_rad = Positive(safety, "damping_kd_nm_s_rad");
   c.safety.max_foot_force_n = Positive(safety, "max_foot_force_n");
+  if (root.Has("leap_flight")) c.leap_flight = ReadLeapFlight(root.Child("leap_flight"));
   root.Finish();
   return c;
 }

@@ -15,6 +15,9 @@ struct JointInterpolationConfig {
   double duration_s = 1.5;                          // time to reach the target pose
   Eigen::Vector3d kp_nm_rad{80.0, 80.0, 80.0};      // ab/ad, hip, knee
   Eigen::Vector3d kd_nm_s_rad{2.0, 2.0, 2.0};
+  // Stand up only: each hip target is turned by the trunk's measured pitch, so that the legs end along gravity and
+  // the support polygon is under the CoM on a slope (on level ground pitch ~ 0: the configured pose).
+  bool legs_along_gravity = true;
 };
 
 struct PlannerLinkConfig {
@@ -35,6 +38,20 @@ struct SafetyConfig {
   double max_foot_force_n = 350.0;       // feed-forward force clamp per axis (MIT)
 };
 
+// Leap flight (mode leap, no leg in stance in the plan): the legs follow a joint-space path instead of the world-frame
+// swing tasks. They hold their lift-off joints for hold_fraction of the flight, then move on a minimum-jerk profile to
+// the landing joints (inverse kinematics of the plan's landing footholds seen from the plan's touchdown pose, legs
+// leg_extension_m longer along the trunk's -z), reached settle_s before the planned touchdown. PD only (no feed-forward:
+// in free fall gravity acts on every link alike). Disabled by default (the world-frame swing tasks, as in locomotion).
+struct LeapFlightConfig {
+  bool joint_space = false;
+  double hold_fraction = 0.3;                     // 0..1 of the flight spent in the lift-off joints
+  double settle_s = 0.03;                         // the landing joints are reached this long before touchdown
+  double leg_extension_m = 0.0;                   // landing feet this much further along -z of the touchdown trunk
+  Eigen::Vector3d kp_nm_rad{30.0, 30.0, 30.0};    // ab/ad, hip, knee
+  Eigen::Vector3d kd_nm_s_rad{1.0, 1.0, 1.0};
+};
+
 struct WbcConfig {
   model::RobotModelConfig robot_model;
   double rate_hz = 500.0;                // control rate = low_state rate (500 default, 1000 option)
@@ -53,6 +70,7 @@ struct WbcConfig {
   double swing_height_m = 0.06;          // swing apex along the plane normal
   PlannerLinkConfig planner;
   SafetyConfig safety;
+  LeapFlightConfig leap_flight;          // optional section `leap_flight` (docs/wbc.md)
 };
 
 WbcConfig LoadWbcConfig(const std::string& path);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/model/dynamics.hpp"
+#include "common/model/leg_kinematics.hpp"
 
 namespace tvmpc::wbc_service {
 namespace {
@@ -112,14 +113,23 @@ void WbcCore::StartInterpolation(const Eigen::Vector3d& target, const JointInter
   interp_done_ = false;
 }
 
+Eigen::Vector3d WbcCore::StandTarget() const {
+  Eigen::Vector3d q = config_.stand_q_rad;
+  // Pitch > 0 is nose down: the legs turn forward (a larger hip angle moves the foot forward) by the pitch to end
+  // vertical. Bounded to +-0.6 rad (34 deg), past which the robot is not lying on a walkable slope.
+  if (config_.stand_up.legs_along_gravity) q(1) += std::clamp(RollPitchYaw(fk_data_.R_W_body[0]).y(), -0.6, 0.6);
+  return q;
+}
+
 void WbcCore::Enter(ControlMode mode, WbcOutputs* out) {
   if (mode == mode_) return;
   mode_ = mode;
   out->mode_changed = true;
   ++counters_.mode_changes;
   for (auto& a : swing_active_) a = false;
+  flight_active_ = false;
   switch (mode) {
-    case ControlMode::kStandUp: StartInterpolation(config_.stand_q_rad, config_.stand_up); break;
+    case ControlMode::kStandUp: StartInterpolation(StandTarget(), config_.stand_up); break;
     case ControlMode::kLieDown: StartInterpolation(config_.folded_q_rad, config_.lie_down); break;
     case ControlMode::kRecoveryStand:
       recovery_phase_ = 0;
@@ -251,6 +261,12 @@ bool WbcCore::ComputeWbc(const WbcInputs& in, WbcOutputs* out) {
     out->following_late_plan = late_s > 1e-9;
     if (out->following_late_plan) ++counters_.late_plan_ticks;
   }
+  const bool any_stance = sample_.stance[0] || sample_.stance[1] || sample_.stance[2] || sample_.stance[3];
+  if (mode_ == ControlMode::kLeap && config_.leap_flight.joint_space && plan_ok && !any_stance) {
+    ComputeLeapFlight(out);
+    return true;
+  }
+  flight_active_ = false;
   const double fmax = config_.safety.max_foot_force_n;
   if (mode_ == ControlMode::kBalance) {
     UpdateBalanceTarget();
@@ -327,6 +343,69 @@ bool WbcCore::ComputeWbc(const WbcInputs& in, WbcOutputs* out) {
   }
   (void)in;
   return true;
+}
+
+void WbcCore::StartLeapFlight() {
+  const LeapFlightConfig& f = config_.leap_flight;
+  flight_active_ = true;
+  flight_q_start_ = joints_.q;
+  // Touchdown: the plan's next step with a leg in stance (else the longest swing duration it gives).
+  int touchdown_step = -1;
+  for (int n = sample_.step + 1; n < plan_.horizon && touchdown_step < 0; ++n) {
+    const auto& st = plan_.stance[static_cast<size_t>(n)];
+    if (st[0] || st[1] || st[2] || st[3]) touchdown_step = n;
+  }
+  const double plan_time_s = static_cast<double>(plan_.tick) * tick_s_;
+  double touchdown_s = now_s_;
+  if (touchdown_step >= 0) {
+    touchdown_s = plan_time_s + touchdown_step * plan_.dt_s;
+  } else {
+    for (double d : plan_.swing_duration_s) touchdown_s = std::max(touchdown_s, now_s_ + d);
+  }
+  const double flight_s = std::max(0.0, touchdown_s - now_s_);
+  flight_move_start_s_ = now_s_ + f.hold_fraction * flight_s;
+  flight_move_end_s_ = std::max(flight_move_start_s_, touchdown_s - f.settle_s);
+  // Landing joints: each foothold (its contact sphere's centre, one radius above the plane along the trunk's z, then
+  // leg_extension_m further down that axis) in the hip frame of the plan's last predicted pose, the landing hold at the
+  // leap target from which the footholds were placed: the legs take their stance posture on the platform whether the
+  // plan's touchdown comes short of the target or not (measured: the touchdown pose put the hind feet on the edge).
+  const auto& x_td = plan_.predicted[static_cast<size_t>(plan_.horizon)];
+  const Eigen::Vector3d r_td = x_td.head<3>();
+  const Eigen::Matrix3d R_td = Eigen::Quaterniond(x_td(9), x_td(10), x_td(11), x_td(12)).normalized().toRotationMatrix();
+  for (int leg = 0; leg < wbc::kNumLegs; ++leg) {
+    const auto l = static_cast<size_t>(leg);
+    const model::LegModel& lm = model_.legs[l];
+    const Eigen::Vector3d foot_W =
+        plan_.foothold_W[l] + R_td.col(2) * (model_.foot_radius_m - f.leg_extension_m);
+    const Eigen::Vector3d p_H = lm.R_trunk_hip.transpose() * (R_td.transpose() * (foot_W - r_td) - lm.p_trunk_hip);
+    Eigen::Vector3d q_leg = config_.stand_q_rad;
+    if (model::ClosedFormLegIk(lm.geometry, p_H, &q_leg) == model::IkStatus::kNoClosedForm || !q_leg.allFinite()) {
+      q_leg = config_.stand_q_rad;
+    }
+    flight_q_target_.segment<3>(3 * leg) = q_leg;
+  }
+}
+
+void WbcCore::ComputeLeapFlight(WbcOutputs* out) {
+  if (!flight_active_) StartLeapFlight();
+  for (auto& a : swing_active_) a = false;  // a swing that starts after the flight starts at the measured foot
+  const LeapFlightConfig& f = config_.leap_flight;
+  const double span = flight_move_end_s_ - flight_move_start_s_;
+  const double s = span > 0.0 ? std::clamp((now_s_ - flight_move_start_s_) / span, 0.0, 1.0)
+                              : (now_s_ >= flight_move_start_s_ ? 1.0 : 0.0);
+  // Minimum jerk: zero velocity and acceleration at both ends.
+  const double blend = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  const double rate = span > 0.0 && s > 0.0 && s < 1.0 ? 30.0 * s * s * (1.0 - s) * (1.0 - s) / span : 0.0;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    MotorCommand& m = out->motors[static_cast<size_t>(j)];
+    const double delta = flight_q_target_(j) - flight_q_start_(j);
+    m.mode = 1;
+    m.q = flight_q_start_(j) + blend * delta;
+    m.dq = rate * delta;
+    m.kp = f.kp_nm_rad(j % 3);
+    m.kd = f.kd_nm_s_rad(j % 3);
+    m.tau = 0.0;
+  }
 }
 
 void WbcCore::Finalize(WbcOutputs* out) {
@@ -415,7 +494,7 @@ void WbcCore::Step(const WbcInputs& in, WbcOutputs* out) {
       if (Interpolate(out)) {
         if (recovery_phase_ == 0) {
           recovery_phase_ = 1;
-          StartInterpolation(config_.stand_q_rad, config_.stand_up);
+          StartInterpolation(StandTarget(), config_.stand_up);
         } else if (in.has_body_state) {
           Enter(ControlMode::kBalance, out);
         }

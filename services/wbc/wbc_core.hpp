@@ -129,10 +129,13 @@ class WbcCore {
   bool UsesWbc(ControlMode m) const;
   bool PlanFresh() const;
   void StartInterpolation(const Eigen::Vector3d& target, const JointInterpolationConfig& c);
+  Eigen::Vector3d StandTarget() const;  // stand_q_rad, hips turned by the trunk pitch (legs_along_gravity)
   bool Interpolate(WbcOutputs* out) const;  // returns true when finished
   void ComputeDamping(WbcOutputs* out) const;
   void ComputePassive(WbcOutputs* out) const;
   bool ComputeWbc(const WbcInputs& in, WbcOutputs* out);  // false -> controller failed
+  void StartLeapFlight();                   // lift-off: joint path from the lift-off joints to the landing joints
+  void ComputeLeapFlight(WbcOutputs* out);  // leap flight with leap_flight.joint_space (docs/wbc.md §3)
   void UpdateBalanceTarget();
   void Finalize(WbcOutputs* out);
   void AllowCurrentJoints();   // widen the allowed range to the measured joints (taking control)
@@ -181,6 +184,13 @@ class WbcCore {
   // Swing legs
   std::array<gait::SwingTrajectory, wbc::kNumLegs> swing_{};
   std::array<bool, wbc::kNumLegs> swing_active_{};
+  // Leap flight (leap_flight.joint_space): joint path from flight_q_start_ (held until flight_move_start_s_) to
+  // flight_q_target_ (reached at flight_move_end_s_).
+  bool flight_active_ = false;
+  Vector12d flight_q_start_ = Vector12d::Zero();
+  Vector12d flight_q_target_ = Vector12d::Zero();
+  double flight_move_start_s_ = 0.0;
+  double flight_move_end_s_ = 0.0;
   // Controller scratch
   model::RobotData fk_data_;
   model::ConfigVector q_;

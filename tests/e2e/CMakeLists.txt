@@ -43,13 +43,15 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_e2e_test(e2e_pronk Pronk 180)
     # The paper's terrain and roll motions (test_paper.py, one class each; docs/results.md "Simbody runs").
     tvmpc_paper_test(e2e_paper_slope25 Slope25 300)
+    tvmpc_paper_test(e2e_paper_slope20 Slope20 300)
+    tvmpc_paper_test(e2e_paper_slope20_estimated Slope20Estimated 300)
     tvmpc_paper_test(e2e_paper_v_valley35 VValley35 300)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
     tvmpc_paper_test(e2e_paper_fast_turn FastTurn 300)
     tvmpc_paper_test(e2e_paper_leap Leap 300)
-    # Not met yet (docs/results.md "Simbody runs"): on the slope the trunk slides downhill during the stand-up
-    # (fall) or, when it stands, drifts downhill while walking (velocity RMS 0.129 > 0.12 m/s); the leap does not
-    # land on the platform. Runnable with
+    # Not met yet (docs/results.md "Simbody runs"): on the 25 deg slope the trot has too little friction (going up, the
+    # planned stance forces sit at the pyramid corners, 0.59 f_n, and the feet slip: velocity RMS 0.16-0.25 > 0.12 m/s;
+    # the 20 deg slope passes); the leap does not land on the platform. Runnable with
     # `ctest -L known_failing`; deploy/setup --test names them and excludes the label from the gate.
     set_property(TEST e2e_paper_slope25 e2e_paper_leap APPEND PROPERTY LABELS known_failing)
   endif()

@@ -4,7 +4,7 @@ composition deploy/compositions/paper_<name>.yaml in lockstep with its scenario,
 commander's summary: success, no fall, and the tracking bounds stated per class (orientation RMS
 against the plane-aligned or commanded roll/pitch, body-frame velocity RMS against the command,
 distance against the integral of the commanded speed). Select one class per CTest entry:
-test_paper.py Slope25, VValley35, Roll30, PaperConfigs."""
+test_paper.py Slope25, Slope20, Slope20Estimated, VValley35, Roll30, FastTurn, Leap, PaperConfigs."""
 
 import unittest
 
@@ -45,7 +45,9 @@ class PaperCase(unittest.TestCase):
 class Slope25(PaperCase):
     """Trot up, across and down the 25 deg slope (mu 0.6), body aligned to the plane. The summary's
     distance is the net displacement, in which up and down cancel: the speed in each direction is
-    bounded through the body-frame velocity RMS, and the net displacement must be the across leg's."""
+    bounded through the body-frame velocity RMS, and the net displacement must be the across leg's.
+    Not met (known_failing): going up, the TV-MPC plans every stance force at the pyramid corner (0.59 of
+    f_n against tan 25 deg = 0.47 needed to stand) and the feet slip (docs/results.md)."""
     composition = "paper_slope25"
     max_rms_orientation_rad = 0.08
     max_rms_velocity_m_s = 0.12
@@ -56,6 +58,23 @@ class Slope25(PaperCase):
         # The across leg: 0.3 m/s for 3 s with a 0.5 s ramp (0.825 m along the plane), +-30 %.
         self.assertGreater(s["distance_m"], 0.58)
         self.assertLess(s["distance_m"], 1.3)
+
+
+class Slope20(Slope25):
+    """The same motion on a 20 deg slope (mu 0.6, laid and started like the 25 deg one): the steepest slope the trot
+    holds in this stack (docs/results.md). Measured: velocity RMS 0.061-0.062 m/s, orientation RMS 0.015-0.016 rad."""
+    composition = "paper_slope20"
+    max_rms_orientation_rad = 0.04
+    max_rms_velocity_m_s = 0.09
+
+
+class Slope20Estimated(Slope25):
+    """Slope20 with the plane from the estimator's stance-feet fit only (planner terrain_source estimated, body aligned
+    to the estimated plane); the orientation error is still taken against the true plane. Measured: velocity RMS
+    0.093-0.094 m/s, orientation RMS 0.038-0.040 rad (the fit lags the trunk by a few stance phases)."""
+    composition = "paper_slope20_estimated"
+    max_rms_orientation_rad = 0.06
+    max_rms_velocity_m_s = 0.12
 
 
 class VValley35(PaperCase):
@@ -130,6 +149,11 @@ class PaperConfigs(unittest.TestCase):
         self.assertEqual(differences(base, derived), ["balance.mu", "safety.max_tilt_rad"])
         self.assertEqual(derived["safety"]["max_tilt_rad"], 0.8)
         self.assertEqual(derived["balance"]["mu"], 0.42)  # 0.6 / sqrt(2), to two digits
+
+    def test_mpc_planner_estimated_changes_the_terrain_source_only(self):
+        base, derived = load("mpc_planner.yaml"), load("mpc_planner_estimated.yaml")
+        self.assertEqual(differences(base, derived), ["terrain_source"])
+        self.assertEqual(derived["terrain_source"], "estimated")
 
     def test_sim_bridge_slope25_changes_the_start_yaw_only(self):
         base, derived = load("sim_bridge.yaml"), load("sim_bridge_slope25.yaml")

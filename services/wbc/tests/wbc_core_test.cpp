@@ -2,6 +2,7 @@
 // latching), gain clamping, and no allocation in Step after warm-up.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "common/service/allocation_counter.hpp"
@@ -191,6 +192,44 @@ TEST(WbcCoreSafety, StandUpFromJointsRestingOutsideTheRange) {
   EXPECT_EQ(out.safety_trip, SafetyCause::kJointLimit);
   EXPECT_EQ(out.fault_joint, 2);
   EXPECT_EQ(core.mode(), M::kDamping);
+}
+
+// Stand up on a slope (legs_along_gravity): the hip targets turn by the trunk pitch so that the legs end vertical;
+// with the option off, or on level ground, the configured stand pose.
+Eigen::Vector3d StandUpEndTarget(WbcConfig config, double pitch_rad, bool along_gravity) {
+  config.stand_up.legs_along_gravity = along_gravity;
+  WbcCore core(config);
+  WbcOutputs out;
+  WbcInputs in = FoldedInputs(core);
+  in.body.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                                           Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()));
+  core.Step(in, &out);
+  TakeOverStandUp(&core, &in, &out);
+  in.tick = static_cast<uint64_t>(config.stand_up.duration_s * config.rate_hz) + 10;  // past the interpolation
+  core.Step(in, &out);
+  EXPECT_EQ(core.mode(), M::kStandUp);
+  return Eigen::Vector3d(out.motors[6].q, out.motors[7].q, out.motors[8].q);  // RR leg
+}
+
+TEST(WbcCore, StandUpTurnsTheHipsByTheTrunkPitchSoThatTheLegsEndVertical) {
+  const WbcConfig config = testing::TestWbcConfig();
+  const Eigen::Vector3d stand = config.stand_q_rad;
+  // Nose up 25 deg (facing up a slope): feet move back under the CoM, the hip angle decreases by 0.436 rad.
+  const Eigen::Vector3d up = StandUpEndTarget(config, -0.4363, true);
+  EXPECT_NEAR(up(0), stand(0), 1e-9);
+  EXPECT_NEAR(up(1), stand(1) - 0.4363, 1e-6);
+  EXPECT_NEAR(up(2), stand(2), 1e-9);
+  // The hip-to-foot axis turns back by the pitch from where it points in the configured pose (near vertical), so
+  // with the trunk nose-up by 25 deg it points along gravity as it does on level ground.
+  const WbcCore core(config);
+  const double l2 = core.robot_model().legs[2].geometry.l2_m, l3 = core.robot_model().legs[2].geometry.l3_m;
+  const auto axis_angle = [&](const Eigen::Vector3d& q) {  // forward reach over downward reach, body frame
+    return std::atan2(l2 * std::sin(q(1)) + l3 * std::sin(q(1) + q(2)), l2 * std::cos(q(1)) + l3 * std::cos(q(1) + q(2)));
+  };
+  EXPECT_NEAR(axis_angle(up) - axis_angle(stand), -0.4363, 1e-6);
+  EXPECT_NEAR(StandUpEndTarget(config, 0.9, true)(1), stand(1) + 0.6, 1e-6) << "bounded to 0.6 rad";
+  EXPECT_NEAR(StandUpEndTarget(config, -0.4363, false)(1), stand(1), 1e-9) << "option off: configured pose";
+  EXPECT_NEAR(StandUpEndTarget(config, 0.0, true)(1), stand(1), 1e-9) << "level: configured pose";
 }
 
 TEST(WbcCoreSafety, JointTakenOverOutsideTheRangeMayNotMoveFurtherOut) {

@@ -1,0 +1,43 @@
+# Paper motion (1) on a 20 deg slope (configs/terrain/slope20.yaml, mu 0.6): the files of paper_slope25.yaml with the
+# plane and the balance pitch of 20 deg; trot up, across and down with the body aligned to the plane (heuristic 31) and
+# friction pyramids rotated into the plane (planner and WBC). The 25 deg slope leaves too little friction for the trot
+# in this stack (docs/results.md); 20 deg is the steepest we run in the gate.
+# Run: deploy/launch paper_slope20 --lockstep --summary out.json
+name: paper_slope20
+description: stand up on a 20 deg slope, trot up, across and down it at 0.3 m/s, body aligned to the plane
+# mu published to the planner: 0.42 = 0.6 / sqrt(2), the pyramid inscribed in the simulator's Coulomb cone (the slope
+# is laid diagonally as the 25 deg one: configs/terrain/slope25.yaml).
+terrain:
+  kind: slope
+  planes:
+    - {point_m: [0.0, 0.0, 0.0], normal: [-0.241845, -0.241845, 0.939693], mu: 0.42}
+  leg_plane_index: [0, 0, 0, 0]
+# Body height 0.20 m along the normal, as on the 25 deg slope.
+fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
+phases:
+# Recovery stand: the legs fold under the trunk first, while it still rests on the slope, then extend with the hips
+# turned by the trunk pitch (WBC stand_up.legs_along_gravity), so that the CoM ends over the feet. The plain stand-up
+# pulled the splayed, loaded feet inwards at the friction limit and the trunk slid downhill and tipped over its rear
+# feet (fall at the end of the stand-up in most runs).
+  - {name: stand_up, mode: recovery_stand, duration_s: 3.5, terrain_mode: known_plane}
+  # Balance with the trunk aligned to the plane, given as world pitch (facing uphill) with terrain_mode flat: the
+  # WBC's balance target takes HighCmd_ roll/pitch as world angles (a level target tipped the trunk over the downhill
+  # feet: measured fall at 3.6 s), the planner adds them to its plane alignment only in the plane modes. Both then
+  # hold the same pose.
+  - {name: balance, mode: balance, duration_s: 1.5, body_height_m: 0.20, pitch_rad: -0.3491}
+  - {name: trot_in_place, mode: locomotion, gait: trot, duration_s: 1.0, body_height_m: 0.20,
+     terrain_mode: known_plane}
+  - {name: up, mode: locomotion, gait: trot, duration_s: 3.0, ramp_s: 0.5, velocity_body_m_s: [0.3, 0.0, 0.0],
+     body_height_m: 0.20, terrain_mode: known_plane, measure: true}
+  - {name: across, mode: locomotion, gait: trot, duration_s: 3.0, ramp_s: 0.5, velocity_body_m_s: [0.0, 0.3, 0.0],
+     body_height_m: 0.20, terrain_mode: known_plane, measure: true}
+  - {name: down, mode: locomotion, gait: trot, duration_s: 3.0, ramp_s: 0.5, velocity_body_m_s: [-0.3, 0.0, 0.0],
+     body_height_m: 0.20, terrain_mode: known_plane, measure: true}
+  - {name: stop, mode: locomotion, gait: trot, duration_s: 1.0, ramp_s: 0.5, body_height_m: 0.20,
+     terrain_mode: known_plane}
+# The net displacement (distance criterion) cancels between up and down, so the speed in every direction is judged by
+# the body-frame velocity RMS against the command, and the orientation by its RMS against the plane-aligned pose.
+success:
+  no_fall: true
+  max_rms_velocity_error_m_s: 0.12
+  max_rms_orientation_error_rad: 0.08
