@@ -1,11 +1,13 @@
-# Planner for the leap (configs/scenarios/paper_leap.yaml): configs/mpc_planner.yaml with a 24-step horizon (docs/results.md).
+# Planner for the leap (configs/scenarios/paper_leap.yaml): configs/mpc_planner.yaml with a 32-step horizon and
+# fz_max_n 90 (docs/results.md).
 # Every key is described in docs/gait.md; units are in the key names.
 planner: tv_mpc              # tv_mpc (the paper's time-varying MPC) | convex_mpc (MIT's baseline [16])
 control_rate_hz: 500.0       # body_state tick rate
 mpc_period_ticks: 13         # one plan every 13 ticks: dt_MPC = 13 / 500 = 0.026 s
-horizon: 24                  # N = 24 (0.62 s): the landing is inside the horizon at the leap trigger
+horizon: 32                  # N = 32 (0.83 s): the landing is inside the horizon at the leap trigger
 friction_mu: 0.4             # used where the terrain gives no μ
-fz_max_n: 120.0
+fz_max_n: 90.0               # 120 pushed at the bound in the last step, where the front knees' torque-speed limit cut
+                             # their force by half and the trunk left at +2 rad/s nose-down (docs/results.md)
 default_body_height_m: 0.29
 late_solve_ms: 26.0          # slower solves publish the shifted previous plan, flagged degraded
 terrain_source: known        # known (Terrain_ topic) | estimated (BodyState_ plane estimate)

@@ -1,6 +1,7 @@
-# Paper motion (3): floor, and a platform whose top face passes through (0.5, 0, 0.2) m rising 20 deg towards +x
-# (box rotated -20 deg about y; its top spans x = 0.25..0.82). The robot leaps from the origin onto it.
-# Same geometry as the offline scenario leap_platform (services/mpc_planner/compare, docs/results.md).
+# Paper motion (3): floor, and a platform whose top face (centre (0.5, 0, 0.15) m) rises 15 deg towards +x (box 0.2 m
+# thick rotated -15 deg about y; its top spans x = 0.21..0.79, 4 cm ahead of the standing robot's front feet). The
+# robot leaps from the origin onto it (configs/scenarios/paper_leap.yaml). The offline scenario leap_platform
+# (services/mpc_planner/compare) keeps the 0.2 m / 20 deg geometry.
 name: leap_platform
 surfaces:
   - name: floor
@@ -9,7 +10,7 @@ surfaces:
     friction: 0.6
   - name: platform
     shape: box
-    center_m: [0.534, 0.0, 0.106]
+    center_m: [0.5259, 0.0, 0.0534]
     size_m: [0.6, 1.5, 0.2]
-    rpy_deg: [0.0, -20.0, 0.0]
+    rpy_deg: [0.0, -15.0, 0.0]
     friction: 0.6

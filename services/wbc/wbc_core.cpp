@@ -27,6 +27,22 @@ double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 // Moves `value` towards `goal` by at most `step`.
 double Slew(double value, double goal, double step) { return value + std::clamp(goal - value, -step, step); }
 
+// PD commands (no feed-forward) at start + blend (target - start) with rate `rate` x (target - start); gains per joint
+// type (ab/ad, hip, knee).
+void JointPathCommand(const Vector12d& start, const Vector12d& target, double blend, double rate,
+                      const Eigen::Vector3d& kp, const Eigen::Vector3d& kd, WbcOutputs* out) {
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    MotorCommand& m = out->motors[static_cast<size_t>(j)];
+    const double delta = target(j) - start(j);
+    m.mode = 1;
+    m.q = start(j) + blend * delta;
+    m.dq = rate * delta;
+    m.kp = kp(j % 3);
+    m.kd = kd(j % 3);
+    m.tau = 0.0;
+  }
+}
+
 }  // namespace
 
 const char* SafetyCauseName(SafetyCause cause) {
@@ -213,16 +229,7 @@ bool WbcCore::Interpolate(WbcOutputs* out) const {
   const double s = std::clamp((now_s_ - interp_t0_) / interp_.duration_s, 0.0, 1.0);
   const double blend = s * s * (3.0 - 2.0 * s);
   const double rate = s < 1.0 ? 6.0 * s * (1.0 - s) / interp_.duration_s : 0.0;
-  for (int j = 0; j < wbc::kNumJoints; ++j) {
-    MotorCommand& m = out->motors[static_cast<size_t>(j)];
-    const double delta = interp_target_(j) - interp_start_(j);
-    m.mode = 1;
-    m.q = interp_start_(j) + blend * delta;
-    m.dq = rate * delta;
-    m.kp = interp_.kp_nm_rad(j % 3);
-    m.kd = interp_.kd_nm_s_rad(j % 3);
-    m.tau = 0.0;
-  }
+  JointPathCommand(interp_start_, interp_target_, blend, rate, interp_.kp_nm_rad, interp_.kd_nm_s_rad, out);
   return s >= 1.0;
 }
 
@@ -365,19 +372,25 @@ void WbcCore::StartLeapFlight() {
   const double flight_s = std::max(0.0, touchdown_s - now_s_);
   flight_move_start_s_ = now_s_ + f.hold_fraction * flight_s;
   flight_move_end_s_ = std::max(flight_move_start_s_, touchdown_s - f.settle_s);
-  // Landing joints: each foothold (its contact sphere's centre, one radius above the plane along the trunk's z, then
-  // leg_extension_m further down that axis) in the hip frame of the plan's last predicted pose, the landing hold at the
-  // leap target from which the footholds were placed: the legs take their stance posture on the platform whether the
-  // plan's touchdown comes short of the target or not (measured: the touchdown pose put the hind feet on the edge).
-  const auto& x_td = plan_.predicted[static_cast<size_t>(plan_.horizon)];
-  const Eigen::Vector3d r_td = x_td.head<3>();
-  const Eigen::Matrix3d R_td = Eigen::Quaterniond(x_td(9), x_td(10), x_td(11), x_td(12)).normalized().toRotationMatrix();
+  flight_target_set_ = false;
+  flight_q_target_ = flight_q_start_;
+}
+
+void WbcCore::SetLeapLandingJoints() {
+  // Each foothold (its contact sphere's centre, one radius above the plane along the trunk's z, then leg_extension_m
+  // further down that axis) in the hip frame of a trunk at the plan's last predicted position (the landing hold at the
+  // leap target, from which the footholds were placed) with the orientation measured now: angular momentum is
+  // conserved in flight, so the trunk lands about as it is turned now, and all four feet then meet the plane together
+  // (measured: aimed from the plan's touchdown pose, the short touchdown put the hind feet on the platform's edge).
+  const LeapFlightConfig& f = config_.leap_flight;
+  flight_target_set_ = true;
+  const Eigen::Vector3d r_td = plan_.predicted[static_cast<size_t>(plan_.horizon)].head<3>();
+  const Eigen::Matrix3d& R = fk_data_.R_W_body[0];
   for (int leg = 0; leg < wbc::kNumLegs; ++leg) {
     const auto l = static_cast<size_t>(leg);
     const model::LegModel& lm = model_.legs[l];
-    const Eigen::Vector3d foot_W =
-        plan_.foothold_W[l] + R_td.col(2) * (model_.foot_radius_m - f.leg_extension_m);
-    const Eigen::Vector3d p_H = lm.R_trunk_hip.transpose() * (R_td.transpose() * (foot_W - r_td) - lm.p_trunk_hip);
+    const Eigen::Vector3d foot_W = plan_.foothold_W[l] + R.col(2) * (model_.foot_radius_m - f.leg_extension_m);
+    const Eigen::Vector3d p_H = lm.R_trunk_hip.transpose() * (R.transpose() * (foot_W - r_td) - lm.p_trunk_hip);
     Eigen::Vector3d q_leg = config_.stand_q_rad;
     if (model::ClosedFormLegIk(lm.geometry, p_H, &q_leg) == model::IkStatus::kNoClosedForm || !q_leg.allFinite()) {
       q_leg = config_.stand_q_rad;
@@ -388,6 +401,7 @@ void WbcCore::StartLeapFlight() {
 
 void WbcCore::ComputeLeapFlight(WbcOutputs* out) {
   if (!flight_active_) StartLeapFlight();
+  if (!flight_target_set_ && now_s_ >= flight_move_start_s_) SetLeapLandingJoints();
   for (auto& a : swing_active_) a = false;  // a swing that starts after the flight starts at the measured foot
   const LeapFlightConfig& f = config_.leap_flight;
   const double span = flight_move_end_s_ - flight_move_start_s_;
@@ -396,16 +410,7 @@ void WbcCore::ComputeLeapFlight(WbcOutputs* out) {
   // Minimum jerk: zero velocity and acceleration at both ends.
   const double blend = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
   const double rate = span > 0.0 && s > 0.0 && s < 1.0 ? 30.0 * s * s * (1.0 - s) * (1.0 - s) / span : 0.0;
-  for (int j = 0; j < wbc::kNumJoints; ++j) {
-    MotorCommand& m = out->motors[static_cast<size_t>(j)];
-    const double delta = flight_q_target_(j) - flight_q_start_(j);
-    m.mode = 1;
-    m.q = flight_q_start_(j) + blend * delta;
-    m.dq = rate * delta;
-    m.kp = f.kp_nm_rad(j % 3);
-    m.kd = f.kd_nm_s_rad(j % 3);
-    m.tau = 0.0;
-  }
+  JointPathCommand(flight_q_start_, flight_q_target_, blend, rate, f.kp_nm_rad, f.kd_nm_s_rad, out);
 }
 
 void WbcCore::Finalize(WbcOutputs* out) {

@@ -134,7 +134,8 @@ class WbcCore {
   void ComputeDamping(WbcOutputs* out) const;
   void ComputePassive(WbcOutputs* out) const;
   bool ComputeWbc(const WbcInputs& in, WbcOutputs* out);  // false -> controller failed
-  void StartLeapFlight();                   // lift-off: joint path from the lift-off joints to the landing joints
+  void StartLeapFlight();                   // lift-off: hold the lift-off joints, timing of the move to landing
+  void SetLeapLandingJoints();              // end of the hold: the landing joints (docs/wbc.md §3)
   void ComputeLeapFlight(WbcOutputs* out);  // leap flight with leap_flight.joint_space (docs/wbc.md §3)
   void UpdateBalanceTarget();
   void Finalize(WbcOutputs* out);
@@ -187,6 +188,7 @@ class WbcCore {
   // Leap flight (leap_flight.joint_space): joint path from flight_q_start_ (held until flight_move_start_s_) to
   // flight_q_target_ (reached at flight_move_end_s_).
   bool flight_active_ = false;
+  bool flight_target_set_ = false;
   Vector12d flight_q_start_ = Vector12d::Zero();
   Vector12d flight_q_target_ = Vector12d::Zero();
   double flight_move_start_s_ = 0.0;

@@ -6,9 +6,15 @@ against the plane-aligned or commanded roll/pitch, body-frame velocity RMS again
 distance against the integral of the commanded speed). Select one class per CTest entry:
 test_paper.py Slope25, Slope20, Slope20Estimated, VValley35, Roll30, FastTurn, Leap, PaperConfigs."""
 
+import json
+import math
+import os
+import tempfile
 import unittest
 
-from e2e_support import run_scenario
+import yaml
+
+from e2e_support import REPO, SCENARIOS, harness, print_figures, run_scenario
 from test_configs import differences, load
 
 
@@ -127,22 +133,76 @@ class FastTurn(unittest.TestCase):
 
 
 class Leap(unittest.TestCase):
-    """Leap from the floor onto the platform 0.2 m higher tilted 20 deg (paper motion 3): the target CoM
-    is 0.29 m above the plane point (0.5, 0, 0.2), 0.40 m ahead of the start; then balance on it.
-    Not met yet (known_failing): the push-off is torque/speed limited, the legs' swing in flight pitches
-    the trunk nose-down (the SRBM has no leg inertia), and the landing fails (docs/results.md)."""
+    """Leap from the floor onto the platform 0.15 m higher tilted 15 deg (paper motion 3; the issue's range is
+    0.15-0.25 m and 15-20 deg), then balance on it aligned with the plane (configs/scenarios/paper_leap.yaml). Judged
+    on the simulator's ground truth (recorded): over the last 0.5 s the trunk is within 0.1 m (horizontally) of the
+    leap target, its roll/pitch within 0.05 rad of the plane's, it stands still, and all four feet rest on the
+    platform's top face; no fall, no safety event."""
 
     def test_leap_onto_the_tilted_platform(self):
-        s = run_scenario(self, "paper_leap", "paper_leap", timeout_s=300)
+        scenario = yaml.safe_load(open(os.path.join(SCENARIOS, "paper_leap.yaml"), encoding="utf-8"))
+        leap = next(p["leap"] for p in scenario["phases"] if p.get("mode") == "leap")
+        plane = scenario["terrain"]["planes"][1]
+        with open(os.path.join(REPO, "configs", "terrain", "leap_platform.yaml"), encoding="utf-8") as f:
+            box = next(b for b in yaml.safe_load(f)["surfaces"] if b["name"] == "platform")
+        out_dir = tempfile.mkdtemp(prefix="tvmpc-e2e-paper_leap-")
+        summary_path, record_path = os.path.join(out_dir, "summary.json"), os.path.join(out_dir, "run.jsonl")
+        args = ["--lockstep", "--scenario", os.path.join(SCENARIOS, "paper_leap.yaml"), "--summary", summary_path,
+                "--record", record_path, "--timeout", "280"]
+        with harness.Composition("paper_leap", test_id=self.id(), args=args, echo=False) as run:
+            code = run.wait(300)
+        self.assertTrue(os.path.exists(summary_path), f"no summary (launcher exit code {code})")
+        with open(summary_path, encoding="utf-8") as f:
+            s = json.load(f)
+        s["launcher_exit_code"] = code
+        print_figures(self, s)
         self.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
         self.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
-        self.assertLess(abs(s["distance_m"] - 0.40), 0.1, f"moved {s['distance_m']:.2f} m of 0.40 m")
-        self.assertTrue(s["success"])
+        self.assertEqual(s["safety_events"], 0)
+        self.assertEqual(code, 0)
+
+        truth = []
+        with open(record_path, encoding="utf-8") as f:
+            for line in f:
+                if '"sim/ground_truth"' in line:
+                    sample = json.loads(line)
+                    if sample.get("topic") == "sim/ground_truth":
+                        truth.append(sample["data"])
+        self.assertGreater(len(truth), 1000)
+        last = truth[-250:]  # the last 0.5 s (2 ms ticks)
+        n = [float(v) for v in plane["normal"]]
+        norm = math.sqrt(sum(v * v for v in n))
+        n = [v / norm for v in n]
+        point = [float(v) for v in plane["point_m"]]
+        # The top face: centre, and its half-length along the slope (the box's x size) with 2 cm to spare.
+        top = [float(box["center_m"][i]) + 0.5 * float(box["size_m"][2]) * n[i] for i in range(3)]
+        half_length = 0.5 * float(box["size_m"][0]) - 0.02
+        along = [n[2], 0.0, -n[0]]  # the slope direction (the platform is tilted about y)
+        target = [float(v) for v in leap["position_m"]]
+        plane_pitch = -math.atan2(-n[0], n[2])  # a plane rising towards +x: the aligned trunk pitches nose-up (< 0)
+        for g in last:
+            p = g["position"]
+            self.assertLess(math.hypot(p[0] - target[0], p[1] - target[1]), 0.1,
+                            f"trunk at {p[0]:.3f}, {p[1]:.3f} m, target {target[0]:.3f}, {target[1]:.3f} m")
+            w, x, y, z = g["quaternion"]
+            roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+            pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+            self.assertLess(abs(roll), 0.05)
+            self.assertLess(abs(pitch - plane_pitch), 0.05, f"pitch {pitch:.3f} rad, plane {plane_pitch:.3f} rad")
+            self.assertLess(math.sqrt(sum(v * v for v in g["velocity_world"])), 0.1, "not standing still")
+            feet = g["foot_position_world"]
+            for leg in range(4):
+                foot = feet[3 * leg:3 * leg + 3]
+                height = sum(n[i] * (foot[i] - top[i]) for i in range(3))
+                self.assertLess(abs(height), 0.04, f"leg {leg} is {height:.3f} m off the platform's top face")
+                offset = sum(along[i] * (foot[i] - top[i]) for i in range(3))
+                self.assertLess(abs(offset), half_length, f"leg {leg} is {offset:.3f} m from the top face's centre")
+                self.assertEqual(g["contact"][leg], 1, f"leg {leg} not in contact")
 
 
 class PaperConfigs(unittest.TestCase):
     """The configs the paper compositions use instead of the services' own differ from them in exactly the
-    documented keys (configs/wbc_terrain.yaml, configs/sim_bridge_slope25.yaml)."""
+    documented keys (configs/wbc_terrain.yaml, configs/wbc_leap.yaml, configs/sim_bridge_slope25.yaml)."""
 
     def test_wbc_terrain_changes_tilt_limit_and_mu_only(self):
         base, derived = load("wbc_with_planner.yaml"), load("wbc_terrain.yaml")
@@ -154,6 +214,12 @@ class PaperConfigs(unittest.TestCase):
         base, derived = load("mpc_planner.yaml"), load("mpc_planner_estimated.yaml")
         self.assertEqual(differences(base, derived), ["terrain_source"])
         self.assertEqual(derived["terrain_source"], "estimated")
+
+    def test_wbc_leap_changes_mu_and_adds_the_flight_section_only(self):
+        base, derived = load("wbc_with_planner.yaml"), load("wbc_leap.yaml")
+        self.assertEqual(differences(base, derived), ["balance.mu", "leap_flight"])
+        self.assertEqual(derived["balance"]["mu"], 0.6)  # the leap terrain's mu (its take-off pushes along x only)
+        self.assertTrue(derived["leap_flight"]["joint_space"])
 
     def test_sim_bridge_slope25_changes_the_start_yaw_only(self):
         base, derived = load("sim_bridge.yaml"), load("sim_bridge_slope25.yaml")
