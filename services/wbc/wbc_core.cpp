@@ -380,8 +380,8 @@ void WbcCore::SetLeapLandingJoints() {
   // Each foothold (its contact sphere's centre, one radius above the plane along the trunk's z, then leg_extension_m
   // further down that axis) in the hip frame of a trunk at the plan's last predicted position (the landing hold at the
   // leap target, from which the footholds were placed) with the orientation measured now: angular momentum is
-  // conserved in flight, so the trunk lands about as it is turned now, and all four feet then meet the plane together
-  // (measured: aimed from the plan's touchdown pose, the short touchdown put the hind feet on the platform's edge).
+  // conserved in flight, so the trunk lands turned about as now, less the reaction of this leg move (measured ~0.3 rad
+  // nose-down). Aimed from the plan's touchdown pose instead, the short touchdown put the hind feet on the edge.
   const LeapFlightConfig& f = config_.leap_flight;
   flight_target_set_ = true;
   const Eigen::Vector3d r_td = plan_.predicted[static_cast<size_t>(plan_.horizon)].head<3>();
