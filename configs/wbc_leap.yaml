@@ -64,5 +64,6 @@ leap_flight:                     # leap flight: joint-space legs (docs/wbc.md §
   hold_fraction: 0.3             # lift-off joints held for this share of the flight
   settle_s: 0.03                 # landing joints reached this long before the planned touchdown
   leg_extension_m: 0.0           # landing legs this much longer than the plan's footholds ask
+  predict_attitude: true         # aim for the touchdown attitude (current rate + the leg move's reaction)
   kp_nm_rad: [30.0, 30.0, 30.0]
   kd_nm_s_rad: [1.0, 1.0, 1.0]

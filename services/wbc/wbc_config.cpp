@@ -38,6 +38,7 @@ LeapFlightConfig ReadLeapFlight(const config::Node& node) {
   node.Check(c.settle_s >= 0.0 && c.settle_s < 1.0, "settle_s", "0 <= time < 1 [s]");
   c.leg_extension_m = node.Get<double>("leg_extension_m");
   node.Check(c.leg_extension_m >= 0.0 && c.leg_extension_m < 0.1, "leg_extension_m", "0 <= length < 0.1 [m]");
+  c.predict_attitude = node.Get<bool>("predict_attitude");
   c.kp_nm_rad = Vec3(node, "kp_nm_rad", 0.0);
   c.kd_nm_s_rad = Vec3(node, "kd_nm_s_rad", 0.0);
   return c;

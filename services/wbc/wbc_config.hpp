@@ -41,14 +41,16 @@ struct SafetyConfig {
 // Leap flight (mode leap, no leg in stance in the plan): the legs follow a joint-space path instead of the world-frame
 // swing tasks. They hold their lift-off joints for hold_fraction of the flight, then move on a minimum-jerk profile to
 // the landing joints (inverse kinematics of the plan's landing footholds seen from a trunk at the plan's last predicted
-// position turned as measured at the end of the hold, legs leg_extension_m longer along the trunk's -z), reached
-// settle_s before the planned touchdown. PD only (no feed-forward:
+// position turned as measured at the end of the hold, or with predict_attitude as predicted for touchdown from the
+// trunk rate and the move's own reaction; legs leg_extension_m longer along the trunk's -z), reached settle_s before
+// the planned touchdown. PD only (no feed-forward:
 // in free fall gravity acts on every link alike). Disabled by default (the world-frame swing tasks, as in locomotion).
 struct LeapFlightConfig {
   bool joint_space = false;
   double hold_fraction = 0.3;                     // 0..1 of the flight spent in the lift-off joints
   double settle_s = 0.03;                         // the landing joints are reached this long before touchdown
   double leg_extension_m = 0.0;                   // landing feet this much further along the trunk's -z
+  bool predict_attitude = false;                  // aim for the touchdown attitude: current rate + the move's reaction
   Eigen::Vector3d kp_nm_rad{30.0, 30.0, 30.0};    // ab/ad, hip, knee
   Eigen::Vector3d kd_nm_s_rad{1.0, 1.0, 1.0};
 };

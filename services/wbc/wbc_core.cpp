@@ -376,26 +376,50 @@ void WbcCore::StartLeapFlight() {
   flight_q_target_ = flight_q_start_;
 }
 
-void WbcCore::SetLeapLandingJoints() {
+void WbcCore::LandingJoints(const Eigen::Matrix3d& R, Vector12d* q_target) const {
   // Each foothold (its contact sphere's centre, one radius above the plane along the trunk's z, then leg_extension_m
   // further down that axis) in the hip frame of a trunk at the plan's last predicted position (the landing hold at the
-  // leap target, from which the footholds were placed) with the orientation measured now: angular momentum is
-  // conserved in flight, so the trunk lands turned about as now, less the reaction of this leg move (measured ~0.3 rad
-  // nose-down). Aimed from the plan's touchdown pose instead, the short touchdown put the hind feet on the edge.
-  const LeapFlightConfig& f = config_.leap_flight;
-  flight_target_set_ = true;
+  // leap target, from which the footholds were placed) turned by R. Aimed from the plan's touchdown pose instead, the
+  // short touchdown put the hind feet on the platform's edge (docs/results.md).
+  const double extension = config_.leap_flight.leg_extension_m;
   const Eigen::Vector3d r_td = plan_.predicted[static_cast<size_t>(plan_.horizon)].head<3>();
-  const Eigen::Matrix3d& R = fk_data_.R_W_body[0];
   for (int leg = 0; leg < wbc::kNumLegs; ++leg) {
     const auto l = static_cast<size_t>(leg);
     const model::LegModel& lm = model_.legs[l];
-    const Eigen::Vector3d foot_W = plan_.foothold_W[l] + R.col(2) * (model_.foot_radius_m - f.leg_extension_m);
+    const Eigen::Vector3d foot_W = plan_.foothold_W[l] + R.col(2) * (model_.foot_radius_m - extension);
     const Eigen::Vector3d p_H = lm.R_trunk_hip.transpose() * (R.transpose() * (foot_W - r_td) - lm.p_trunk_hip);
     Eigen::Vector3d q_leg = config_.stand_q_rad;
     if (model::ClosedFormLegIk(lm.geometry, p_H, &q_leg) == model::IkStatus::kNoClosedForm || !q_leg.allFinite()) {
       q_leg = config_.stand_q_rad;
     }
-    flight_q_target_.segment<3>(3 * leg) = q_leg;
+    q_target->segment<3>(3 * leg) = q_leg;
+  }
+}
+
+void WbcCore::SetLeapLandingJoints() {
+  // The trunk's attitude at touchdown: as measured now (angular momentum is conserved in flight), and with
+  // predict_attitude also turned by the current rate until touchdown and by the reaction of the leg move itself, to
+  // first order: with no external moment the base rows of M v are unchanged, so M_bb dx_b = -M_bj dq (dx_b = base
+  // displacement in v's coordinates: world position, trunk-frame rotation). Fixed-point iterations between the landing
+  // joints and that attitude.
+  flight_target_set_ = true;
+  const Eigen::Matrix3d R_now = fk_data_.R_W_body[0];
+  LandingJoints(R_now, &flight_q_target_);
+  if (!config_.leap_flight.predict_attitude) return;
+  if (model::ComputeMassMatrix(model_, fk_data_, q_) != model::ModelStatus::kOk) return;
+  const Eigen::Matrix<double, 6, 6> M_bb = fk_data_.M.topLeftCorner<6, 6>();
+  const Eigen::Matrix<double, 6, 12> M_bj = fk_data_.M.topRightCorner<6, 12>();
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> M_bb_ldlt(M_bb);
+  const double remaining_s = std::max(0.0, flight_move_end_s_ + config_.leap_flight.settle_s - now_s_);
+  const Eigen::Vector3d coast_B = v_.segment<3>(3) * remaining_s;  // the current trunk rate held until touchdown
+  for (int iteration = 0; iteration < 3; ++iteration) {
+    const Vector12d dq = flight_q_target_ - joints_.q;
+    const Eigen::Matrix<double, 6, 1> dx_b = -M_bb_ldlt.solve(M_bj * dq);
+    const Eigen::Vector3d turn_B = coast_B + dx_b.tail<3>();
+    const double angle = turn_B.norm();
+    const Eigen::Matrix3d R_td =
+        angle > 1e-12 ? Eigen::Matrix3d(R_now * Eigen::AngleAxisd(angle, turn_B / angle)) : R_now;
+    LandingJoints(R_td, &flight_q_target_);
   }
 }
 

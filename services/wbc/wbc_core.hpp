@@ -136,6 +136,7 @@ class WbcCore {
   bool ComputeWbc(const WbcInputs& in, WbcOutputs* out);  // false -> controller failed
   void StartLeapFlight();                   // lift-off: hold the lift-off joints, timing of the move to landing
   void SetLeapLandingJoints();              // end of the hold: the landing joints (docs/wbc.md §3)
+  void LandingJoints(const Eigen::Matrix3d& R, Vector12d* q_target) const;  // footholds seen from the target, turned R
   void ComputeLeapFlight(WbcOutputs* out);  // leap flight with leap_flight.joint_space (docs/wbc.md §3)
   void UpdateBalanceTarget();
   void Finalize(WbcOutputs* out);

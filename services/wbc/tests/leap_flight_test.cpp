@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/model/dynamics.hpp"
 #include "common/model/leg_kinematics.hpp"
 #include "common/service/allocation_counter.hpp"
 #include "services/wbc/tests/core_test_support.hpp"
@@ -74,6 +75,9 @@ struct FlightRun {
 // The trunk's measured pitch in flight (a synthetic input: the leap's flight turns the trunk).
 Eigen::Quaterniond FlightOrientation() { return Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY())); }
 
+// The trunk's measured rate in flight with predict_attitude (nose-up, trunk frame).
+Eigen::Vector3d FlightRate() { return Eigen::Vector3d(0.0, -0.5, 0.0); }
+
 // Balance with plans, leap request, then the flight; every tick's joints are the stand pose (a synthetic input).
 FlightRun RunLeap(WbcCore* core) {
   WbcOutputs out;
@@ -87,7 +91,10 @@ FlightRun RunLeap(WbcCore* core) {
   bool requested = false;
   for (; tick < kTouchdownTick; ++tick) {
     WbcInputs in = testing::StandingInputs(core->config(), tick);
-    if (tick >= kLiftOffTick) in.body.orientation = FlightOrientation();
+    if (tick >= kLiftOffTick) {
+      in.body.orientation = FlightOrientation();
+      if (core->config().leap_flight.predict_attitude) in.body.omega_B = FlightRate();
+    }
     if (tick % static_cast<uint64_t>(period) == 0) {
       plan = LeapPlan(*core, tick);
       in.new_plan = &plan;
@@ -166,6 +173,46 @@ TEST(LeapFlight, JointPathHoldsThenReachesTheLandingStanceBeforeTouchdown) {
   EXPECT_EQ(run.allocations, 0);
 }
 
+// predict_attitude: the landing joints are aimed for the trunk turned by its measured rate until touchdown and by the
+// reaction of the move to those joints (base rows of M v unchanged: M_bb dx_b = -M_bj dq at the lift-off pose).
+TEST(LeapFlight, PredictedAttitudeIncludesTheRateAndTheLegMovesReaction) {
+  WbcConfig config = FlightConfig();
+  config.leap_flight.predict_attitude = true;
+  WbcCore core(config);
+  const FlightRun run = RunLeap(&core);
+  ASSERT_EQ(run.mode_at_end, M::kLeap) << SafetyCauseName(core.last_safety_cause());
+  WbcCore plain_core(FlightConfig());
+  const Vector12d plain = RunLeap(&plain_core).q_des.back();
+  const Vector12d target = run.q_des.back();
+  EXPECT_GT((target - plain).norm(), 0.01) << "the predicted attitude changes the landing joints";
+  EXPECT_EQ(run.allocations, 0);
+  // Self-consistency of the fixed point: the attitude implied by `target` puts the feet on the footholds.
+  const double tick_s = core.tick_s();
+  const auto hold_end = static_cast<size_t>(config.leap_flight.hold_fraction * (kTouchdownTick - kLiftOffTick));
+  const double remaining_s = static_cast<double>(kTouchdownTick - kLiftOffTick - hold_end) * tick_s;
+  const model::RobotModel& robot = core.robot_model();
+  model::RobotData data(robot);
+  model::ConfigVector q;
+  const Eigen::Quaterniond q_now = FlightOrientation();
+  q << 0, 0, 0.30, q_now.w(), q_now.x(), q_now.y(), q_now.z(), testing::StandingInputs(config, 0).joints.q;
+  ASSERT_EQ(model::ComputeMassMatrix(robot, data, q), model::ModelStatus::kOk);
+  const Vector12d dq = target - testing::StandingInputs(config, 0).joints.q;
+  const Eigen::Matrix<double, 6, 1> dx_b =
+      -data.M.topLeftCorner<6, 6>().ldlt().solve(data.M.topRightCorner<6, 12>() * dq);
+  const Eigen::Vector3d turn = FlightRate() * remaining_s + dx_b.tail<3>();
+  EXPECT_GT(std::abs(dx_b(4)), 0.01) << "the leg move turns the trunk about y";
+  const Eigen::Matrix3d R = q_now.toRotationMatrix() * Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix();
+  const PlanData plan = LeapPlan(core, kLiftOffTick);
+  for (int leg = 0; leg < 4; ++leg) {
+    Eigen::Vector3d p_B;
+    Eigen::Matrix3d J;
+    ASSERT_EQ(model::LegKinematicsBody(robot, leg, target.segment<3>(3 * leg), &p_B, &J), model::ModelStatus::kOk);
+    const Eigen::Vector3d want = plan.foothold_W[static_cast<size_t>(leg)] +
+                                 R.col(2) * (robot.foot_radius_m - config.leap_flight.leg_extension_m);
+    EXPECT_LT((LandingPosition() + R * p_B - want).norm(), 1e-4) << "leg " << leg << " (3 fixed-point iterations: ~2e-5 m)";
+  }
+}
+
 TEST(LeapFlight, WithoutTheOptionTheFlightUsesTheWbcSwingTasks) {
   WbcConfig config = testing::TestWbcConfig();
   ASSERT_FALSE(config.leap_flight.joint_space);  // the default: behaviour unchanged
@@ -183,6 +230,7 @@ TEST(LeapFlight, ConfigSectionIsOptionalAndChecked) {
   EXPECT_FALSE(LoadWbcConfig(dir + "wbc_with_planner.yaml").leap_flight.joint_space);
   const WbcConfig leap = LoadWbcConfig(dir + "wbc_leap.yaml");
   EXPECT_TRUE(leap.leap_flight.joint_space);
+  EXPECT_TRUE(leap.leap_flight.predict_attitude);
   EXPECT_GT(leap.leap_flight.kp_nm_rad.minCoeff(), 0.0);
 }
 
