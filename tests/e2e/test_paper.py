@@ -140,7 +140,8 @@ class Leap(unittest.TestCase):
     platform's top face; no fall, no safety event."""
 
     def test_leap_onto_the_tilted_platform(self):
-        scenario = yaml.safe_load(open(os.path.join(SCENARIOS, "paper_leap.yaml"), encoding="utf-8"))
+        with open(os.path.join(SCENARIOS, "paper_leap.yaml"), encoding="utf-8") as f:
+            scenario = yaml.safe_load(f)
         leap = next(p["leap"] for p in scenario["phases"] if p.get("mode") == "leap")
         plane = scenario["terrain"]["planes"][1]
         with open(os.path.join(REPO, "configs", "terrain", "leap_platform.yaml"), encoding="utf-8") as f:
@@ -173,7 +174,6 @@ class Leap(unittest.TestCase):
         n = [float(v) for v in plane["normal"]]
         norm = math.sqrt(sum(v * v for v in n))
         n = [v / norm for v in n]
-        point = [float(v) for v in plane["point_m"]]
         # The top face: centre, and its half-length along the slope (the box's x size) with 2 cm to spare.
         top = [float(box["center_m"][i]) + 0.5 * float(box["size_m"][2]) * n[i] for i in range(3)]
         half_length = 0.5 * float(box["size_m"][0]) - 0.02
