@@ -399,9 +399,9 @@ void WbcCore::LandingJoints(const Eigen::Matrix3d& R, Vector12d* q_target) const
 void WbcCore::SetLeapLandingJoints() {
   // The trunk's attitude at touchdown: as measured now (angular momentum is conserved in flight), and with
   // predict_attitude also turned by the current rate until touchdown and by the reaction of the leg move itself, to
-  // first order: with no external moment the base rows of M v are unchanged, so M_bb dx_b = -M_bj dq (dx_b = base
-  // displacement in v's coordinates: world position, trunk-frame rotation). Fixed-point iterations between the landing
-  // joints and that attitude.
+  // first order: without contacts the base rows of M v change only through gravity (neglected), so
+  // M_bb dx_b = -M_bj dq (dx_b = base displacement in v's coordinates: world position, trunk-frame rotation).
+  // Fixed-point iterations between the landing joints and that attitude.
   flight_target_set_ = true;
   const Eigen::Matrix3d R_now = fk_data_.R_W_body[0];
   LandingJoints(R_now, &flight_q_target_);
