@@ -204,19 +204,23 @@ void MassMatrixFromKinematics(const RobotModel& model, RobotData& d) {
   }
 }
 
+// Jacobian (world) of the material point of leg `leg`'s shank now at p (world). Requires Poses().
+void ShankPointJacobian(const RobotModel& model, const RobotData& d, int leg, const Vector3d& p, FootJacobian* J) {
+  const LegModel& lm = model.legs[leg];
+  J->setZero();
+  J->block<3, 3>(0, kVBaseLinear).setIdentity();
+  J->block<3, 3>(0, kVBaseAngular) = -Skew(p - d.p_W_body[0]) * d.R_W_body[0];
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const int b = lm.bodies[k];
+    J->col(kVJoints + b - 1) = (d.R_W_body[b] * model.joints[b - 1].axis).cross(p - d.p_W_body[b]);
+  }
+}
+
 // Requires Poses() and Velocities().
 void FootJacobiansFromKinematics(const RobotModel& model, RobotData& d) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegModel& lm = model.legs[leg];
-    const Vector3d& p = d.p_W_foot[leg];
-    FootJacobian& J = d.J_W_foot[leg];
-    J.setZero();
-    J.block<3, 3>(0, kVBaseLinear).setIdentity();
-    J.block<3, 3>(0, kVBaseAngular) = -Skew(p - d.p_W_body[0]) * d.R_W_body[0];
-    for (int k = 0; k < kJointsPerLeg; ++k) {
-      const int b = lm.bodies[k];
-      J.col(kVJoints + b - 1) = (d.R_W_body[b] * model.joints[b - 1].axis).cross(p - d.p_W_body[b]);
-    }
+    ShankPointJacobian(model, d, leg, d.p_W_foot[leg], &d.J_W_foot[leg]);
     const int shank = lm.bodies[2];
     const Vector3d omega = d.v_body[shank].head<3>();
     const Vector3d& r = lm.p_shank_foot;
@@ -320,6 +324,10 @@ ModelStatus ComputeDynamics(const RobotModel& model, RobotData& data, const Vect
   FootJacobiansFromKinematics(model, data);
   CentroidalFromMassMatrix(model, data, v);
   return ModelStatus::kOk;
+}
+
+void ContactPointJacobian(const RobotModel& model, const RobotData& d, int leg, const Vector3d& n_W, FootJacobian* J) {
+  ShankPointJacobian(model, d, leg, ContactPointWorld(model, d.p_W_foot[leg], n_W), J);
 }
 
 }  // namespace tvmpc::model

@@ -50,4 +50,12 @@ inline Eigen::Vector3d ContactPointWorld(const RobotModel& model, const Eigen::V
   return p_W_foot - model.foot_radius_m * n_W;
 }
 
+// Jacobian (3 x 18, world) of the shank's material point at a foot's ground contact, ContactPointWorld(p_W_foot,
+// n_W): the point where the ground force acts, one radius below the sphere centre. Mapping a force with the centre's
+// J_W_foot instead shortens every lever by the radius: with the Mini Cheetah's 2 cm feet the delivered tangential
+// force fell 10-13 % short of the planned one (docs/wbc.md). Requires the kinematics of `data` (ForwardKinematics or
+// ComputeDynamics at the same q). No allocation.
+void ContactPointJacobian(const RobotModel& model, const RobotData& data, int leg, const Eigen::Vector3d& n_W,
+                          FootJacobian* J);
+
 }  // namespace tvmpc::model

@@ -16,7 +16,9 @@ Wbic::Wbic() : solver_(6 + kMaxContactRows, 6 + kRowsPerFoot * kNumLegs) {
 }
 
 qp::Status Wbic::Solve(const model::RobotData& data, const model::VelocityVector& qdd_cmd, const WbcCommand& command,
-                       const WbcSettings& settings, WbicResult* result) {
+                       const WbcSettings& settings, WbicResult* result,
+                       const std::array<model::FootJacobian, kNumLegs>* contact_J) {
+  const std::array<model::FootJacobian, kNumLegs>& Jc = contact_J != nullptr ? *contact_J : data.J_W_foot;
   int k = 0;
   std::array<int, kNumLegs> stance_legs{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -29,7 +31,7 @@ qp::Status Wbic::Solve(const model::RobotData& data, const model::VelocityVector
   const double w_fb = command.weight_floating_base > 0.0 ? command.weight_floating_base : settings.weight_floating_base;
 
   for (int j = 0; j < k; ++j) {
-    Jc_T_.middleCols<3>(3 * j) = data.J_W_foot[static_cast<size_t>(stance_legs[static_cast<size_t>(j)])].transpose();
+    Jc_T_.middleCols<3>(3 * j) = Jc[static_cast<size_t>(stance_legs[static_cast<size_t>(j)])].transpose();
   }
   // Generalized force the commanded forces and accelerations leave unbalanced: M qdd + h - Jc^T Fr.
   generalized_.noalias() = data.M * qdd_cmd;

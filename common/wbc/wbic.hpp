@@ -32,8 +32,11 @@ class Wbic {
   Wbic();
   // data: ComputeDynamics results (M, h, J_W_foot) at the current state. qdd_cmd: KinWBC
   // accelerations. Uses command.stance, plane_rotation, mu, force_W and weight_floating_base.
+  // contact_J: the Jacobians of the points where the reaction forces act (model::ContactPointJacobian);
+  // nullptr maps them at the sphere centres (data.J_W_foot).
   qp::Status Solve(const model::RobotData& data, const model::VelocityVector& qdd_cmd, const WbcCommand& command,
-                   const WbcSettings& settings, WbicResult* result);
+                   const WbcSettings& settings, WbicResult* result,
+                   const std::array<model::FootJacobian, kNumLegs>* contact_J = nullptr);
 
   // The problem of the last Solve (tests check it against the KKT conditions).
   const qp::Problem& last_problem() const { return problems_[static_cast<size_t>(last_k_)]; }

@@ -45,6 +45,7 @@ class WholeBodyController {
   TaskPriorityResult task_result_;
   Wbic wbic_;
   WbicResult wbic_result_;
+  std::array<model::FootJacobian, kNumLegs> contact_J_{};  // where the reaction forces act (ContactPointJacobian)
 };
 
 }  // namespace tvmpc::wbc

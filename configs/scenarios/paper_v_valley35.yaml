@@ -4,16 +4,19 @@
 # Run: deploy/launch paper_v_valley35 --lockstep --summary out.json
 name: paper_v_valley35
 description: stand up in a 35 deg V valley (mu 0.5) and trot along it at 0.3 m/s, body level
-# mu published to the planner: 0.35 = 0.5 / sqrt(2), the friction pyramid inscribed in the simulator's Coulomb cone
-# (mu 0.5). The planner's plane-frame pyramid |f_t1|, |f_t2| <= mu f_n reaches sqrt(2) mu at its corners; with the
-# terrain's own 0.5, 81 % of the planned stance forces lay outside the true cone (median |f_t|/f_n 0.61, max 0.707),
-# the feet slid down the sides and the robot fell at 6.9-9.3 s. Still < tan 35 deg = 0.70: no foot can push vertically.
+# mu published to the planner: 0.32 = 0.9 x 0.5 / sqrt(2), the friction pyramid inscribed in the simulator's Coulomb
+# cone (mu 0.5) with a 10 % margin. The planner's plane-frame pyramid |f_t1|, |f_t2| <= mu f_n reaches sqrt(2) mu at
+# its corners; with the terrain's own 0.5, 81 % of the planned stance forces lay outside the true cone (median
+# |f_t|/f_n 0.61, max 0.707), the feet slid down the sides and the robot fell at 6.9-9.3 s. The inscribed 0.35 held
+# while the WBC delivered tangential forces 10-15 % short of the plan (forces mapped at the sphere centres); with them
+# mapped at the contact points the plan is delivered and 0.35 fell in 3 of 3 runs (planned forces on the cone's edge),
+# 0.32 passed 2 of 2. Still < tan 35 deg = 0.70: no foot can push vertically.
 terrain:
   kind: v
   planes:
-    - {point_m: [0.0, 0.05, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.35}  # left side (y > 0.05)
-    - {point_m: [0.0, -0.05, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.35}  # right side (y < -0.05)
-    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.35}           # 10 cm level floor between them
+    - {point_m: [0.0, 0.05, 0.0], normal: [0.0, -0.57358, 0.81915], mu: 0.32}  # left side (y > 0.05)
+    - {point_m: [0.0, -0.05, 0.0], normal: [0.0, 0.57358, 0.81915], mu: 0.32}  # right side (y < -0.05)
+    - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.32}           # 10 cm level floor between them
   leg_plane_index: [1, 0, 1, 0]   # FR, FL, HR, HL: every foot on a 35 deg side
 # Body height 0.33 m above the sides' extrapolated height at the centreline (y = 0: -0.035 m, the planner's ground
 # under the body), i.e. ~0.295 m above the floor: with 0.29 the feet on the sides (0.035-0.06 m up) left the legs

@@ -23,7 +23,7 @@ processes:
     after: sim_bridge
   - name: mpc_planner
     executable: services/mpc_planner/tvmpc_mpc_planner
-    config: configs/mpc_planner.yaml
+    config: configs/mpc_planner_slope.yaml
     lockstep_args: [--lockstep]
     after: state_estimator
   - name: wbc

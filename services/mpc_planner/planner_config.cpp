@@ -47,6 +47,9 @@ PlannerConfig LoadPlannerConfig(const config::Node& root) {
   if (root.Has("initial_gait")) c.initial_gait = root.GetEnum<gait::GaitType>("initial_gait", gait::GaitNameChoices());
   c.leap_landing_stance_s = root.GetOr<double>("leap_landing_stance_s", c.leap_landing_stance_s);
   root.Check(c.leap_landing_stance_s > 0, "leap_landing_stance_s", "a time > 0 [s]");
+  c.max_position_error_m = root.GetOr<double>("max_position_error_m", c.max_position_error_m);
+  root.Check(c.max_position_error_m >= 0 && c.max_position_error_m < 10, "max_position_error_m",
+             "a distance in [0, 10) [m] (0: reference from the measured position)");
   if (root.Has("footstep")) c.footstep = LoadFootstep(root.Child("footstep"));
 
   // The MPC sections: horizon and dt come from the top level only (one source of truth).

@@ -32,6 +32,10 @@ struct PlannerConfig {
   double min_plane_quality = 0.5;  // BodyState_ plane estimates below this are ignored
   gait::GaitType initial_gait = gait::GaitType::kStand;  // gait before the first locomotion command
   double leap_landing_stance_s = 0.3;  // all-stance time after the leap's landing before the stand gait
+  // TV-MPC walking reference: it starts at a world desired position integrated from the commanded velocity and kept
+  // within this distance of the measured one on each horizontal axis (MIT's rule, as the convex baseline's
+  // max_position_error_m); 0 starts it at the measured position (the paper's heuristic, eq. 30-31).
+  double max_position_error_m = 0.0;
   gait::FootstepParams footstep;
   mpc::TvMpcConfig tv_mpc;          // horizon and dt_s set from the top-level keys
   mpc::ConvexMpcConfig convex_mpc;  // horizon, dt_s and body shared with tv_mpc

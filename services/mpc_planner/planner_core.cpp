@@ -101,6 +101,8 @@ void PlannerCore::UpdateGait(const Inputs& in, double now, Outputs* out) {
   if (!have_mode_ || mode != last_mode_) {
     hold_position_ = in.body.state.position_world;
     hold_yaw_ = mpc::HeadingYaw(in.body.state.orientation);
+    desired_position_ = in.body.state.position_world;
+    desired_time_ = now;
     restart_next_ = true;
     leap_active_ = false;
     leap_landing_.active = false;
@@ -162,6 +164,18 @@ void PlannerCore::StartLeapLanding(const Inputs& in) {
   leap_landing_.active = true;
 }
 
+Eigen::Vector3d PlannerCore::DesiredPosition(const Eigen::Vector3d& velocity_world, const Eigen::Vector3d& measured,
+                                             double now) {
+  desired_position_ += std::max(0.0, now - desired_time_) * velocity_world;
+  desired_time_ = now;
+  const double e = config_.max_position_error_m;
+  for (int i = 0; i < 2; ++i) {
+    desired_position_(i) = std::clamp(desired_position_(i), measured(i) - e, measured(i) + e);
+  }
+  desired_position_.z() = measured.z();  // the heuristic sets the height above the plane
+  return desired_position_;
+}
+
 void PlannerCore::FillHeuristic(const Inputs& in, double now) {
   const mpc::SrbmParams& body = config_.tv_mpc.body;
   const int n = config_.horizon;
@@ -195,7 +209,13 @@ void PlannerCore::FillHeuristic(const Inputs& in, double now) {
     lc.body_height_m = height;
     lc.roll_rad = cmd.roll_rad;
     lc.pitch_rad = cmd.pitch_rad;
-    mpc::WalkingHeuristic(body, in.body.state, lc, ground, alignment, n, dt, &h);
+    mpc::MeasuredState start = in.body.state;
+    if (config_.max_position_error_m > 0) {
+      // The heuristic's velocity: the command in the ground plane.
+      const Eigen::Vector3d v = lc.velocity_world - lc.velocity_world.dot(ground.normal()) * ground.normal();
+      start.position_world = DesiredPosition(v, in.body.state.position_world, now);
+    }
+    mpc::WalkingHeuristic(body, start, lc, ground, alignment, n, dt, &h);
   } else if (mode == CommandMode::kIdle) {
     mpc::HoldPoseHeuristic(in.body.state.position_world, in.body.state.orientation, n, &h);
   } else {

@@ -133,6 +133,7 @@ class PlannerCore {
   // The QP of the last solve (nullptr before the first one), for --dump-qp.
   const qp::Problem* last_problem() const;
   const gait::GaitScheduler* scheduler() const { return scheduler_.get(); }
+  const mpc::PlannerInput& planner_input() const { return planner_input_; }  // the last solve's (tests)
   int degraded_count() const { return degraded_count_; }
   int solve_count() const { return solve_count_; }
 
@@ -143,6 +144,8 @@ class PlannerCore {
   void UpdatePlanes(const Inputs& in, double now);
   void StartLeapLanding(const Inputs& in);
   void FillHeuristic(const Inputs& in, double now);
+  // Advances desired_position_ by the commanded velocity since the last call and clamps it to measured ± error.
+  Eigen::Vector3d DesiredPosition(const Eigen::Vector3d& velocity_world, const Eigen::Vector3d& measured, double now);
   bool PublishShifted(std::uint64_t tick, std::uint64_t stamp_ns, Outputs* out);
   void FillPlan(const Inputs& in, Plan* plan) const;
 
@@ -167,6 +170,9 @@ class PlannerCore {
   // Pose held in stand / idle (captured on entering the mode).
   Eigen::Vector3d hold_position_ = Eigen::Vector3d::Zero();
   double hold_yaw_ = 0;
+  // Walking: world desired position (max_position_error_m > 0), integrated from the command since the mode began.
+  Eigen::Vector3d desired_position_ = Eigen::Vector3d::Zero();
+  double desired_time_ = 0;
   // Leap in progress.
   bool leap_active_ = false;
   std::uint64_t leap_sequence_ = 0;

@@ -49,10 +49,8 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
     tvmpc_paper_test(e2e_paper_fast_turn FastTurn 300)
     tvmpc_paper_test(e2e_paper_leap Leap 300)
-    # Not met yet (docs/results.md "Simbody runs"): on the 25 deg slope the trot has too little friction (going up, the
-    # planned stance forces sit at the pyramid corners, 0.59 f_n, and the feet slip: velocity RMS 0.16-0.25 > 0.12 m/s;
-    # the 20 deg slope passes); the leap does not land on the platform. Runnable with
+    # Not met yet (docs/results.md "Simbody runs"): the leap does not land on the platform. Runnable with
     # `ctest -L known_failing`; deploy/setup --test names them and excludes the label from the gate.
-    set_property(TEST e2e_paper_slope25 e2e_paper_leap APPEND PROPERTY LABELS known_failing)
+    set_property(TEST e2e_paper_leap APPEND PROPERTY LABELS known_failing)
   endif()
 endif()

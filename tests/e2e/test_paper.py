@@ -49,14 +49,13 @@ class PaperCase(unittest.TestCase):
 
 
 class Slope25(PaperCase):
-    """Trot up, across and down the 25 deg slope (mu 0.6), body aligned to the plane. The summary's
-    distance is the net displacement, in which up and down cancel: the speed in each direction is
-    bounded through the body-frame velocity RMS, and the net displacement must be the across leg's.
-    Not met (known_failing): going up, the TV-MPC plans every stance force at the pyramid corner (0.59 of
-    f_n against tan 25 deg = 0.47 needed to stand) and the feet slip (docs/results.md)."""
+    """Trot up, across and down the 25 deg slope (mu 0.6), body aligned to the plane, with the slope planner config
+    (configs/mpc_planner_slope.yaml). The summary's distance is the net displacement, in which up and down cancel:
+    the speed in each direction is bounded through the body-frame velocity RMS, and the net displacement must be the
+    across leg's. Measured (docs/results.md): velocity RMS 0.052-0.055 m/s, orientation RMS 0.014-0.017 rad."""
     composition = "paper_slope25"
-    max_rms_orientation_rad = 0.08
-    max_rms_velocity_m_s = 0.12
+    max_rms_orientation_rad = 0.04
+    max_rms_velocity_m_s = 0.09
     max_distance_error_fraction = None
 
     def test_up_across_down(self):
@@ -67,8 +66,8 @@ class Slope25(PaperCase):
 
 
 class Slope20(Slope25):
-    """The same motion on a 20 deg slope (mu 0.6, laid and started like the 25 deg one): the steepest slope the trot
-    holds in this stack (docs/results.md). Measured: velocity RMS 0.061-0.062 m/s, orientation RMS 0.015-0.016 rad."""
+    """The same motion on a 20 deg slope (mu 0.6, laid and started like the 25 deg one) with the default planner
+    config. Measured: velocity RMS 0.060-0.061 m/s, orientation RMS 0.010 rad."""
     composition = "paper_slope20"
     max_rms_orientation_rad = 0.04
     max_rms_velocity_m_s = 0.09
@@ -77,7 +76,7 @@ class Slope20(Slope25):
 class Slope20Estimated(Slope25):
     """Slope20 with the plane from the estimator's stance-feet fit only (planner terrain_source estimated, body aligned
     to the estimated plane); the orientation error is still taken against the true plane. Measured: velocity RMS
-    0.093-0.094 m/s, orientation RMS 0.038-0.040 rad (the fit lags the trunk by a few stance phases)."""
+    0.072-0.074 m/s, orientation RMS 0.025-0.026 rad (the fit lags the trunk by a few stance phases)."""
     composition = "paper_slope20_estimated"
     max_rms_orientation_rad = 0.06
     max_rms_velocity_m_s = 0.12
@@ -209,6 +208,12 @@ class PaperConfigs(unittest.TestCase):
         self.assertEqual(differences(base, derived), ["balance.mu", "safety.max_tilt_rad"])
         self.assertEqual(derived["safety"]["max_tilt_rad"], 0.8)
         self.assertEqual(derived["balance"]["mu"], 0.42)  # 0.6 / sqrt(2), to two digits
+
+    def test_mpc_planner_slope_changes_position_memory_velocity_weight_and_blend_only(self):
+        base, derived = load("mpc_planner.yaml"), load("mpc_planner_slope.yaml")
+        self.assertEqual(differences(base, derived),
+                         ["max_position_error_m", "tv_mpc.reference_blend", "tv_mpc.weights"])
+        self.assertEqual(derived["tv_mpc"]["weights"], {"velocity": [20.0, 20.0, 1.0]})
 
     def test_mpc_planner_estimated_changes_the_terrain_source_only(self):
         base, derived = load("mpc_planner.yaml"), load("mpc_planner_estimated.yaml")

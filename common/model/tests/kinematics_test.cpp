@@ -194,6 +194,39 @@ TEST_F(KinematicsTest, FootJacobiansMatchCentralDifferences) {
   EXPECT_LT(worst, 1e-8);
 }
 
+// The shank's material point at the contact (one radius along -n below the centre), moved with the perturbed
+// configuration: its velocity Jacobian by central differences, for a tilted ground normal.
+TEST_F(KinematicsTest, ContactPointJacobianMatchesCentralDifferences) {
+  RandomState rs(16);
+  const double h = 1e-6;
+  const Eigen::Vector3d n = Eigen::Vector3d(-0.3, -0.3, 0.906).normalized();
+  double worst = 0.0, worst_lever = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const ConfigVector q = rs.Config();
+    ASSERT_EQ(ComputeFootJacobians(model_, data_, q, rs.Velocity()), ModelStatus::kOk);
+    RobotData plus(model_), minus(model_);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      FootJacobian J;
+      ContactPointJacobian(model_, data_, leg, n, &J);
+      const int shank = model_.legs[leg].bodies[2];
+      // The point in shank coordinates at q: it moves with the shank under the perturbation.
+      const Eigen::Vector3d p_shank = data_.R_W_body[shank].transpose() *
+                                      (ContactPointWorld(model_, data_.p_W_foot[leg], n) - data_.p_W_body[shank]);
+      for (int k = 0; k < kNv; ++k) {
+        ForwardKinematics(model_, plus, Perturb(q, k, h));
+        ForwardKinematics(model_, minus, Perturb(q, k, -h));
+        const Eigen::Vector3d fd = ((plus.p_W_body[shank] + plus.R_W_body[shank] * p_shank) -
+                                    (minus.p_W_body[shank] + minus.R_W_body[shank] * p_shank)) / (2 * h);
+        worst = std::max(worst, (fd - J.col(k)).cwiseAbs().maxCoeff());
+      }
+      // Not the centre's Jacobian: the joint columns differ by axis x (-r n).
+      worst_lever = std::max(worst_lever, (J - data_.J_W_foot[leg]).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(worst_lever, 0.5 * model_.foot_radius_m);
+}
+
 TEST_F(KinematicsTest, JdotVMatchesFiniteDifferences) {
   // Along q(t) = q (+) v t with constant v: d/dt (J v) = Jdot v.
   RandomState rs(16);

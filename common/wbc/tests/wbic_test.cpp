@@ -48,9 +48,12 @@ TEST(Wbic, DynamicsAndRotatedFrictionPyramidsHold) {
     // Independent recomputation of the dynamics at (q, v).
     model::RobotData data(model);
     ASSERT_EQ(model::ComputeDynamics(model, data, q, v), model::ModelStatus::kOk);
+    // The reaction forces act at the contact points (one foot radius below the centres along each plane normal).
     model::VelocityVector residual = data.M * out.qdd + data.h;
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      residual -= data.J_W_foot[static_cast<size_t>(leg)].transpose() * out.force_W[static_cast<size_t>(leg)];
+      model::FootJacobian Jc;
+      model::ContactPointJacobian(model, data, leg, cmd.plane_rotation[static_cast<size_t>(leg)].col(2), &Jc);
+      residual -= Jc.transpose() * out.force_W[static_cast<size_t>(leg)];
     }
     worst_base = std::max(worst_base, residual.head<6>().cwiseAbs().maxCoeff());
     residual.tail<kNumJoints>() -= out.tau_ff;

@@ -42,6 +42,17 @@ Inputs StandingInputs(std::uint64_t tick) {
   return in;
 }
 
+// Standing inputs with a trot command at 0.3 m/s forward.
+Inputs TrotInputs(std::uint64_t tick) {
+  Inputs in = StandingInputs(tick);
+  in.command.valid = true;
+  in.command.sequence = 1;
+  in.command.mode = CommandMode::kLocomotion;
+  in.command.gait = gait::GaitType::kTrot;
+  in.command.velocity_body = Eigen::Vector3d(0.3, 0, 0);
+  return in;
+}
+
 TEST(PlannerConfig, LoadsTheShippedFileAndDerivesDt) {
   const PlannerConfig c = LoadPlannerConfigFile(std::string(TVMPC_SOURCE_DIR) + "/configs/mpc_planner.yaml");
   EXPECT_EQ(c.planner, PlannerChoice::kTvMpc);
@@ -108,13 +119,7 @@ TEST_P(PlannerCoreBoth, TrotCommandGivesSwingFeetNoForce) {
   PlannerCore core(Load(ConfigText(GetParam())));
   Outputs out;
   for (std::uint64_t k = 1; k <= 8; ++k) {
-    Inputs in = StandingInputs(13 * k);
-    in.command.valid = true;
-    in.command.sequence = 1;
-    in.command.mode = CommandMode::kLocomotion;
-    in.command.gait = gait::GaitType::kTrot;
-    in.command.velocity_body = Eigen::Vector3d(0.3, 0, 0);
-    core.Step(in, &out);
+    core.Step(TrotInputs(13 * k), &out);
     ASSERT_TRUE(out.plan_ready);
   }
   EXPECT_EQ(core.scheduler()->GaitAt(8 * 0.026 + 1e-6), gait::GaitType::kTrot);
@@ -134,6 +139,28 @@ TEST_P(PlannerCoreBoth, TrotCommandGivesSwingFeetNoForce) {
       EXPECT_GT(out.plan.swing_duration_s[static_cast<size_t>(leg)], 0.0);
     }
   }
+}
+
+// max_position_error_m: the walking reference starts at a desired position integrated from the command, kept within
+// the bound of the measured one. A robot commanded at 0.3 m/s that does not move: the reference starts 0.1 m ahead
+// (the bound) after 1 s; with 0, at the measured position.
+double ReferenceStartAheadOfAStuckRobot(double max_position_error_m) {
+  PlannerCore core(Load(ConfigText("tv_mpc", "max_position_error_m: " + std::to_string(max_position_error_m) + "\n")));
+  Outputs out;
+  for (std::uint64_t k = 1; k <= 40; ++k) {
+    core.Step(TrotInputs(13 * k), &out);
+  }
+  const mpc::State& start = core.planner_input().heuristic[0];
+  EXPECT_NEAR(start(1), 0.0, 1e-9) << "no lateral offset";
+  return start(0);
+}
+
+TEST(PlannerCore, WalkingReferenceRemembersTheCommandedPositionWithinTheBound) {
+  EXPECT_NEAR(ReferenceStartAheadOfAStuckRobot(0.1), 0.1, 1e-9);
+  EXPECT_NEAR(ReferenceStartAheadOfAStuckRobot(0.05), 0.05, 1e-9);
+  EXPECT_NEAR(ReferenceStartAheadOfAStuckRobot(0.0), 0.0, 1e-9);
+  EXPECT_NE(ErrorOf(ConfigText("tv_mpc", "max_position_error_m: -0.1\n")).find("max_position_error_m"),
+            std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, PlannerCoreBoth, ::testing::Values("tv_mpc", "convex_mpc"));
