@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/math/plane_frame.hpp"
+
 namespace tvmpc::mpc {
 namespace {
 
@@ -23,13 +25,7 @@ double TerrainPlane::HeightAt(double x, double y) const {
 TerrainPlane TerrainPlane::FromNormal(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
   TerrainPlane plane;
   plane.point_world = point;
-  const Eigen::Vector3d n = normal.normalized();
-  Eigen::Vector3d tx = Eigen::Vector3d::UnitX() - n.x() * n;
-  if (tx.norm() < 1e-6) tx = Eigen::Vector3d::UnitY() - n.y() * n;
-  tx.normalize();
-  plane.rotation.col(0) = tx;
-  plane.rotation.col(1) = n.cross(tx);
-  plane.rotation.col(2) = n;
+  plane.rotation = math::PlaneRotation(normal);
   return plane;
 }
 

@@ -22,8 +22,8 @@ struct TerrainPlane {
   Eigen::Vector3d normal() const { return rotation.col(2); }
   // Height of the plane above (x, y) (normal must not be horizontal).
   double HeightAt(double x, double y) const;
-  // Plane through `point` with `normal`; its tangent x is the world x axis projected on the plane
-  // (or world y when x is nearly normal to it).
+  // Plane through `point` with `normal`; its rotation is math::PlaneRotation(normal) (tangent x = the world x axis
+  // projected on the plane, or world y when x is nearly normal to it), the frame the planner and the WBC share.
   static TerrainPlane FromNormal(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
   // Plane through (0, 0, height) rotated by roll about world x then pitch about world y (R =
   // Ry(pitch) Rx(roll)); with pitch > 0 the plane descends towards +x (z = h − x tan pitch), like a
