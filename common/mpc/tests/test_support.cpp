@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/mpc/srbm_integrator.hpp"
+
 namespace tvmpc::mpc::testing {
 namespace {
 
@@ -11,31 +13,12 @@ double TrotOffset(int leg) { return (leg == 0 || leg == 3) ? 0.0 : 0.5; }
 
 }  // namespace
 
-State Rk4Step(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
-              const ContactFlags& contact, double h) {
-  const State k1 = SrbmDynamics(params, x, u, feet, contact);
-  const State k2 = SrbmDynamics(params, x + 0.5 * h * k1, u, feet, contact);
-  const State k3 = SrbmDynamics(params, x + 0.5 * h * k2, u, feet, contact);
-  const State k4 = SrbmDynamics(params, x + h * k3, u, feet, contact);
-  return x + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4);
-}
-
 State Integrate(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
                 const ContactFlags& contact, double duration, int substeps) {
-  State y = x;
-  const double h = duration / substeps;
-  for (int i = 0; i < substeps; ++i) y = Rk4Step(params, y, u, feet, contact, h);
-  return y;
+  return IntegrateSrbm(params, x, u, feet, contact, duration, substeps);
 }
 
-MeasuredState ToMeasured(const SrbmParams& params, const State& x) {
-  MeasuredState m;
-  m.position_world = x.segment<3>(kPos);
-  m.velocity_world = x.segment<3>(kVel);
-  m.orientation = VectorToQuat(x.segment<4>(kQuat)).normalized();
-  m.omega_world = AngularVelocityWorld(params, x);
-  return m;
-}
+MeasuredState ToMeasured(const SrbmParams& params, const State& x) { return MeasureSrbm(params, x); }
 
 const std::array<Eigen::Vector3d, kNumLegs>& NominalFootOffsets() {
   static const std::array<Eigen::Vector3d, kNumLegs> offsets = {

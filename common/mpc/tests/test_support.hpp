@@ -12,10 +12,7 @@
 
 namespace tvmpc::mpc::testing {
 
-// One classical RK4 step of ẋ = f(x, u) with u held.
-State Rk4Step(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
-              const ContactFlags& contact, double h);
-// `substeps` RK4 steps over `duration`.
+// `substeps` RK4 steps over `duration` (common/mpc/srbm_integrator.hpp: IntegrateSrbm).
 State Integrate(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
                 const ContactFlags& contact, double duration, int substeps);
 

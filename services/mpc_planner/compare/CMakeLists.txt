@@ -1,6 +1,6 @@
 # Offline comparison of the planners on the paper's motions (engineer "motions"; docs/results.md).
 # Added from services/mpc_planner/CMakeLists.txt when that file includes this folder.
-tvmpc_library(tvmpc_planner_compare SOURCES srbm_integrator.cpp scenario.cpp closed_loop.cpp
+tvmpc_library(tvmpc_planner_compare SOURCES scenario.cpp closed_loop.cpp
               DEPS tvmpc_planner_core tvmpc_gait tvmpc_mpc)
 
 add_executable(planner_compare planner_compare.cpp)

@@ -9,7 +9,7 @@
 #include "common/gait/gait_scheduler.hpp"
 #include "common/mpc/convex_mpc.hpp"
 #include "common/mpc/tv_mpc.hpp"
-#include "services/mpc_planner/compare/srbm_integrator.hpp"
+#include "common/mpc/srbm_integrator.hpp"
 
 namespace tvmpc::planner::compare {
 
@@ -171,7 +171,7 @@ ScenarioRun RunScenario(const Scenario& sc, const PlannerConfig& base, PlannerCh
 
   for (int k = 0; k < steps; ++k) {
     const double t = k * dt;
-    const mpc::MeasuredState now = MeasureSrbm(plant, x);
+    const mpc::MeasuredState now = mpc::MeasureSrbm(plant, x);
     const double heading = mpc::HeadingYaw(now.orientation);
     input.restart = k == 0;
 
@@ -351,7 +351,7 @@ ScenarioRun RunScenario(const Scenario& sc, const PlannerConfig& base, PlannerCh
       break;
     }
 
-    x = IntegrateSrbm(plant, x, rec.force, input.schedule.foot_position_world[0], input.schedule.in_contact[0], dt,
+    x = mpc::IntegrateSrbm(plant, x, rec.force, input.schedule.foot_position_world[0], input.schedule.in_contact[0], dt,
                       substeps);
     // Touchdowns at the next step land where this plan put them.
     for (int leg = 0; leg < mpc::kNumLegs; ++leg) {

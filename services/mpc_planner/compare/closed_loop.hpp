@@ -2,7 +2,7 @@
 // Offline closed loop of one scenario with one planner: every MPC step the gait scheduler and footstep heuristic
 // of common/gait build the horizon schedule (footholds, per-foot plane rotations and μ from the known terrain), the
 // scenario's heuristic fills the reference, the planner (TvMpc or ConvexMpc, configured from the planner service's
-// config) solves, and its first forces drive the nonlinear SRBM (srbm_integrator.hpp) for one step. Feet touch down
+// config) solves, and its first forces drive the nonlinear SRBM (common/mpc/srbm_integrator.hpp) for one step. Feet touch down
 // where the plan put them (massless legs).
 //
 // Setup path (not real time): allocates; throws std::invalid_argument on an unusable scenario.

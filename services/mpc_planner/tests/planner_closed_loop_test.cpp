@@ -8,19 +8,11 @@
 
 #include "common/config/yaml_config.hpp"
 #include "common/mpc/srbm.hpp"
+#include "common/mpc/srbm_integrator.hpp"
 #include "services/mpc_planner/planner_core.hpp"
 
 namespace tvmpc::planner {
 namespace {
-
-mpc::State Rk4(const mpc::SrbmParams& p, const mpc::State& x, const mpc::Input& u, const mpc::FootPositions& feet,
-               const mpc::ContactFlags& contact, double h) {
-  auto f = [&](const mpc::State& s) { return mpc::SrbmDynamics(p, s, u, feet, contact); };
-  const mpc::State k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2), k4 = f(x + h * k3);
-  mpc::State next = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
-  next.segment<4>(mpc::kQuat).normalize();
-  return next;
-}
 
 struct Outcome {
   double mean_speed_last_second = 0;
@@ -61,7 +53,7 @@ Outcome Trot(const std::string& planner) {
     o.degraded += out.plan.degraded ? 1 : 0;
     mpc::ContactFlags contact;
     for (int leg = 0; leg < 4; ++leg) contact[static_cast<size_t>(leg)] = out.plan.contact[0][static_cast<size_t>(leg)];
-    for (int s = 0; s < 8; ++s) x = Rk4(body, x, out.plan.forces[0], feet, contact, cfg.dt_s() / 8);
+    x = mpc::IntegrateSrbm(body, x, out.plan.forces[0], feet, contact, cfg.dt_s(), 8);
     // Touchdowns at the start of the next step land at the plan's footholds.
     for (int leg = 0; leg < 4; ++leg) {
       const auto l = static_cast<size_t>(leg);
