@@ -14,11 +14,7 @@ State IntegrateSrbm(const SrbmParams& body, const State& x, const Input& forces_
   };
   State s = x;
   for (int i = 0; i < n; ++i) {
-    const State k1 = rate(s);
-    const State k2 = rate(s + 0.5 * h * k1);
-    const State k3 = rate(s + 0.5 * h * k2);
-    const State k4 = rate(s + h * k3);
-    s += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    s = Rk4Step(rate, s, h);
     s.segment<4>(kQuat).normalize();
   }
   return s;

@@ -12,6 +12,17 @@
 
 namespace tvmpc::mpc {
 
+// One classical RK4 step of ẋ = rate(x) over h (the building block of IntegrateSrbm; the tests also
+// integrate linearized models with it).
+template <class Rate>
+State Rk4Step(const Rate& rate, const State& x, double h) {
+  const State k1 = rate(x);
+  const State k2 = rate(x + 0.5 * h * k1);
+  const State k3 = rate(x + 0.5 * h * k2);
+  const State k4 = rate(x + h * k3);
+  return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
 // x(t + duration_s) from x(t) with u, the feet and their contact flags held; `substeps` RK4 steps
 // (≥ 1).
 State IntegrateSrbm(const SrbmParams& body, const State& x, const Input& forces_world,

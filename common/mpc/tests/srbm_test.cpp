@@ -1,6 +1,7 @@
 // Numerical checks of the SRBM (eq. 11), its analytic Jacobian (eq. 20), the linearization order
 // (eq. 12) and the exact ZOH discretization (eq. 23).
 #include "common/mpc/srbm.hpp"
+#include "common/mpc/srbm_integrator.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -154,13 +155,7 @@ TEST(Srbm, ZohMatchesFineIntegrationOfTheLinearModel) {
     const int steps = 4000;
     const double h = dt / steps;
     auto rate = [&](const State& s) { return State(model.A * s + model.B * u + model.c); };
-    for (int i = 0; i < steps; ++i) {
-      const State k1 = rate(y);
-      const State k2 = rate(y + 0.5 * h * k1);
-      const State k3 = rate(y + 0.5 * h * k2);
-      const State k4 = rate(y + h * k3);
-      y += (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
+    for (int i = 0; i < steps; ++i) y = Rk4Step(rate, y, h);
     const State zoh = d.Ad * x + d.Bd * u + d.cd;
     EXPECT_LT((zoh - y).norm(), 1e-10 * std::max(1.0, y.norm())) << "dt " << dt;
   }
