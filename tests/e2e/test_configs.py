@@ -3,6 +3,7 @@
 original in exactly the documented key (so the two cannot drift apart), and every shipped
 composition of the e2e engineer validates (deploy/launch --check with a stand-in build tree)."""
 
+import glob
 import os
 import subprocess
 import sys
@@ -55,6 +56,16 @@ class Compositions(unittest.TestCase):
                    "services/mpc_planner/tvmpc_mpc_planner", "services/wbc/tvmpc_wbc_service",
                    "services/recorder/tvmpc_recorder", "services/commander/tvmpc_commander",
                    "services/probe/tvmpc_probe")
+
+    def test_every_shipped_yaml_file_parses(self):
+        """A YAML syntax error in a scenario or composition shows only when that run starts: parse them all here."""
+        files = (glob.glob(os.path.join(REPO, "configs", "**", "*.yaml"), recursive=True) +
+                 glob.glob(os.path.join(REPO, "deploy", "compositions", "*.yaml")))
+        self.assertGreater(len(files), 40)
+        for path in files:
+            with self.subTest(path=os.path.relpath(path, REPO)):
+                with open(path, encoding="utf-8") as f:
+                    self.assertIsInstance(yaml.safe_load(f), dict)
 
     def test_compositions_validate(self):
         with tempfile.TemporaryDirectory() as build:
