@@ -5,7 +5,11 @@
 # (0.5, 0, 0.15) because the plan and its execution land 6-11 cm short (docs/results.md). Lift-off 0.3 s and landing
 # 0.664 s after the trigger; long-horizon planner (configs/mpc_planner_leap.yaml, N = 32: the landing is inside the
 # horizon at the trigger). The balance on the platform commands pitch -15 deg with terrain_mode flat: the WBC takes
-# HighCmd_ roll/pitch as world angles (a level target slid the robot 14 cm down the platform).
+# HighCmd_ roll/pitch as world angles (a level target slid the robot 14 cm down the platform). The platform publishes
+# mu 0.42 = 0.6 / sqrt 2 (the planner's pyramid inscribed in the simulator's 0.6 cone, as on the slopes): with 0.6 and
+# the WBIC's contact-point force mapping (commit 6492e0f; the pyramid's edge at 0.6 is the cone) the hind feet
+# slid back off the edge in 2 of 3 runs. The floor publishes 0.6 for the take-off's forward push; its simulated
+# friction is 0.8 (configs/terrain/leap_platform.yaml).
 # Run: deploy/launch paper_leap --lockstep --summary out.json
 name: paper_leap
 description: stand up, leap 0.5 m forward onto a 15 deg tilted platform 0.15 m higher, balance there
@@ -13,7 +17,7 @@ terrain:
   kind: leap
   planes:
     - {point_m: [0.0, 0.0, 0.0], normal: [0.0, 0.0, 1.0], mu: 0.6}
-    - {point_m: [0.5, 0.0, 0.15], normal: [-0.25882, 0.0, 0.96593], mu: 0.6}
+    - {point_m: [0.5, 0.0, 0.15], normal: [-0.25882, 0.0, 0.96593], mu: 0.42}
   leg_plane_index: [0, 0, 0, 0]
 fall: {min_trunk_height_m: 0.12, max_tilt_rad: 0.8, end_on_fall: true}
 phases:
