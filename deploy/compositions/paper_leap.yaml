@@ -1,9 +1,10 @@
-# Paper motion (docs/results.md): leap onto a platform 0.2 m higher tilted 20 deg (planner horizon 24).
+# Paper motion (docs/results.md): leap onto a platform 0.15 m higher tilted 15 deg (planner horizon 32, WBC
+# configs/wbc_leap.yaml: joint-space leg motion in flight).
 # Simulator on configs/terrain/leap_platform.yaml + estimator + TV-MPC planner + WBC + commander playing
 # configs/scenarios/paper_leap.yaml [+ recorder]. Same stack as sim_trot.yaml otherwise.
 #   deploy/launch paper_leap --lockstep --summary out/paper_leap.json
 name: paper_leap
-description: leap onto a platform 0.2 m higher tilted 20 deg (planner horizon 24)
+description: leap onto a platform 0.15 m higher tilted 15 deg (planner horizon 32, WBC leap flight)
 robot: mc
 dds_profile: configs/dds/loopback.xml
 domain: auto
@@ -28,7 +29,7 @@ processes:
     after: state_estimator
   - name: wbc
     executable: services/wbc/tvmpc_wbc_service
-    config: configs/wbc_with_planner.yaml
+    config: configs/wbc_leap.yaml
     lockstep_args: [--lockstep]
     after: [state_estimator, mpc_planner]
   - name: recorder

@@ -49,8 +49,7 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
     tvmpc_paper_test(e2e_paper_fast_turn FastTurn 300)
     tvmpc_paper_test(e2e_paper_leap Leap 300)
-    # Not met yet (docs/results.md "Simbody runs"): the leap does not land on the platform. Runnable with
-    # `ctest -L known_failing`; deploy/setup --test names them and excludes the label from the gate.
-    set_property(TEST e2e_paper_leap APPEND PROPERTY LABELS known_failing)
+    # A test whose acceptance criterion is not met yet gets the label known_failing (none at present): runnable with
+    # `ctest -L known_failing`; deploy/setup --test names such tests and excludes the label from the gate.
   endif()
 endif()
