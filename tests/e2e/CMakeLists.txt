@@ -18,6 +18,9 @@ endfunction()
 if(TVMPC_BUILD_TESTS)
   add_test(NAME e2e_paper_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paper.py PaperConfigs)
   set_tests_properties(e2e_paper_configs PROPERTIES TIMEOUT 60 LABELS unit)
+  # deploy/plot needs python3-matplotlib, installed for the Debian interpreter (deploy/setup).
+  add_test(NAME plot_figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot.py)
+  set_tests_properties(plot_figures PROPERTIES TIMEOUT 120 LABELS unit)
   add_test(NAME e2e_configs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_configs.py)
   set_tests_properties(e2e_configs PROPERTIES TIMEOUT 60 LABELS unit
     ENVIRONMENT "TVMPC_BUILD_DIR=${PROJECT_BINARY_DIR};TVMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
