@@ -61,10 +61,11 @@ WbcStatus WholeBodyController::Step(const Eigen::Ref<const Eigen::VectorXd>& q,
   BuildTaskStack(data_, q_, v_, command, settings_, &stack_);
   SolveTaskPriority(stack_, A_inv_, settings_.pinv_tolerance, kin_ws_, &task_result_);
 
-  // Reaction forces act at the contact points, one foot radius below the sphere centres along each foot's plane normal.
+  // Reaction forces act at the contact points, one foot radius below the sphere centres along each foot's plane normal
+  // (only stance legs carry one; the WBIC reads no other).
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const auto l = static_cast<size_t>(leg);
-    model::ContactPointJacobian(model_, data_, leg, command.plane_rotation[l].col(2), &contact_J_[l]);
+    if (command.stance[l]) model::ContactPointJacobian(model_, data_, leg, command.plane_rotation[l].col(2), &contact_J_[l]);
   }
   const qp::Status qp_status =
       wbic_.Solve(data_, task_result_.qddot, command, settings_, &wbic_result_, &contact_J_);

@@ -12,6 +12,7 @@
 #include "common/mpc/convex_mpc.hpp"
 #define TVMPC_HAVE_CONVEX_MPC 1
 #endif
+#include "common/mpc/srbm_integrator.hpp"
 #include "common/mpc/tests/test_support.hpp"
 #include "common/mpc/tv_mpc.hpp"
 
@@ -93,7 +94,7 @@ TrotResult RunTrot(Planner* planner, const TvMpcConfig& config, TestGaitSpec spe
   r.steps = steps;
   r.log = RunClosedLoop(planner, params, config.horizon, config.dt_s, &gait, fc, x0, steps,
                         [&](double, const State& x, PlannerInput* in) {
-                          WalkingHeuristic(params, testing::ToMeasured(params, x), cmd, ground,
+                          WalkingHeuristic(params, MeasureSrbm(params, x), cmd, ground,
                                            alignment, config.horizon, config.dt_s, &in->heuristic);
                         });
   return r;

@@ -10,6 +10,7 @@
 
 #include "common/mpc/convex_mpc.hpp"
 #include "common/mpc/heuristics.hpp"
+#include "common/mpc/srbm_integrator.hpp"
 #include "common/mpc/tests/test_support.hpp"
 #include "common/qp/kkt.hpp"
 #include "common/service/allocation_counter.hpp"
@@ -128,7 +129,7 @@ TEST(ConvexMpc, PredictionMatchesNonlinearModelOverOneStep) {
     feet[leg] = kFeet[leg];
     contact[leg] = true;
   }
-  const State next = testing::Integrate(SrbmParams{}, out.predicted[0], out.forces[0], feet, contact, kDt, 20);
+  const State next = IntegrateSrbm(SrbmParams{}, out.predicted[0], out.forces[0], feet, contact, kDt, 20);
   // Small-angle model: position and velocity to millimetres / centimetres per second over one step.
   EXPECT_NEAR((next.head<3>() - out.predicted[1].head<3>()).norm(), 0, 1e-3);
   EXPECT_NEAR((next.segment<3>(3) - out.predicted[1].segment<3>(3)).norm(), 0, 2e-2);
@@ -229,9 +230,9 @@ TEST(ConvexMpc, OfflineStandingBalanceRecoversFromAPerturbation) {
   PlannerOutput out;
   double max_tilt = 0;
   for (int step = 0; step < 80; ++step) {  // 2.08 s
-    const MeasuredState m = testing::ToMeasured(body, x);
+    const MeasuredState m = MeasureSrbm(body, x);
     ASSERT_EQ(mpc.Update(StandInput(m, target), &out), PlannerStatus::kOk) << "step " << step;
-    x = testing::Integrate(body, x, out.forces[0], feet, contact, kDt, 8);
+    x = IntegrateSrbm(body, x, out.forces[0], feet, contact, kDt, 8);
     const Eigen::Vector3d rpy = EulerZyxFromQuaternion(VectorToQuat(x.segment<4>(kQuat)));
     if (step > 40) max_tilt = std::max({max_tilt, std::abs(rpy.x()), std::abs(rpy.y())});
   }
@@ -324,7 +325,7 @@ DisturbedTrot RunDisturbedTrot(const ConvexMpcConfig& cfg) {
   int averaged = 0;
   for (int step = 0; step < steps; ++step) {
     in.restart = step == 0;
-    in.measured = testing::ToMeasured(body, x);
+    in.measured = MeasureSrbm(body, x);
     LocomotionCommand cmd;
     const double yaw = HeadingYaw(in.measured.orientation);
     cmd.velocity_world = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(0.5, 0, 0);
@@ -338,7 +339,7 @@ DisturbedTrot RunDisturbedTrot(const ConvexMpcConfig& cfg) {
       const bool right = leg == 0 || leg == 2;
       u(3 * leg) += -4.0 + (right ? -1.0 : 1.0);
     }
-    x = testing::Integrate(body, x, u, in.schedule.foot_position_world[0], in.schedule.in_contact[0], kDt, 8);
+    x = IntegrateSrbm(body, x, u, in.schedule.foot_position_world[0], in.schedule.in_contact[0], kDt, 8);
     x.segment<4>(kQuat).normalize();
     if (step >= steps - 77) {
       r.mean_vx += x(kVel);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "common/mpc/heuristics.hpp"
+#include "common/mpc/srbm_integrator.hpp"
 #include "common/mpc/tests/test_support.hpp"
 #include "common/mpc/tv_mpc.hpp"
 #include "common/service/allocation_counter.hpp"
@@ -63,7 +64,7 @@ TEST(NoAllocation, LinearizeDiscretizeCondenseAndRollout) {
   HorizonSchedule schedule;
   gait.Fill(0.0, x, testing::FootholdCommand{}, config.horizon, config.dt_s, &schedule);
   Trajectory reference;
-  WalkingHeuristic(config.body, testing::ToMeasured(config.body, x), LocomotionCommand{},
+  WalkingHeuristic(config.body, MeasureSrbm(config.body, x), LocomotionCommand{},
                    TerrainPlane(), BodyAlignment::kLevel, config.horizon, config.dt_s, &reference);
   int n = 0;
   int m = 0;

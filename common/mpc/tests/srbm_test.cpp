@@ -15,7 +15,6 @@
 namespace tvmpc::mpc {
 namespace {
 
-using testing::Integrate;
 
 Eigen::Quaterniond Rpy(double roll, double pitch, double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -206,7 +205,7 @@ TEST(Srbm, DiscretePredictionConvergesToNonlinearIntegration) {
     DiscreteModel d;
     DiscretizeZoh(model, dt, &d);
     const State pred = d.Ad * x + d.Bd * u + d.cd;
-    const State truth = Integrate(params, x, u, feet, contact, dt, 2000);
+    const State truth = IntegrateSrbm(params, x, u, feet, contact, dt, 2000);
     EXPECT_LT((pred.head<9>() - truth.head<9>()).norm(), 1e-9) << "dt " << dt;
     errors.push_back((pred.tail<4>() - truth.tail<4>()).norm());
   }

@@ -13,13 +13,6 @@ double TrotOffset(int leg) { return (leg == 0 || leg == 3) ? 0.0 : 0.5; }
 
 }  // namespace
 
-State Integrate(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
-                const ContactFlags& contact, double duration, int substeps) {
-  return IntegrateSrbm(params, x, u, feet, contact, duration, substeps);
-}
-
-MeasuredState ToMeasured(const SrbmParams& params, const State& x) { return MeasureSrbm(params, x); }
-
 const std::array<Eigen::Vector3d, kNumLegs>& NominalFootOffsets() {
   static const std::array<Eigen::Vector3d, kNumLegs> offsets = {
       Eigen::Vector3d(0.19, -0.114, 0), Eigen::Vector3d(0.19, 0.114, 0),
@@ -146,7 +139,7 @@ ClosedLoopLog RunClosedLoop(Planner* mpc, const SrbmParams& params, int N, doubl
   for (int step = 0; step < steps; ++step) {
     const double t = step * dt;
     input.restart = false;
-    input.measured = ToMeasured(params, x);
+    input.measured = MeasureSrbm(params, x);
     gait->Fill(t, x, command, N, dt, &input.schedule);
     heuristic(t, x, &input);
     log.time.push_back(t);
@@ -169,7 +162,7 @@ ClosedLoopLog RunClosedLoop(Planner* mpc, const SrbmParams& params, int N, doubl
       log.max_friction_violation_n = std::max(log.max_friction_violation_n, violation);
     }
     FootPositions feet = input.schedule.foot_position_world[0];
-    x = Integrate(params, x, u, feet, input.schedule.in_contact[0], dt, substeps);
+    x = IntegrateSrbm(params, x, u, feet, input.schedule.in_contact[0], dt, substeps);
     x.segment<4>(kQuat).normalize();
   }
   log.time.push_back(steps * dt);
@@ -198,7 +191,7 @@ TrotDriver::TrotDriver(const SrbmParams& params, int horizon, double dt_s,
 
 void TrotDriver::Prepare(int step, PlannerInput* input) {
   input->restart = false;
-  input->measured = ToMeasured(params_, x_);
+  input->measured = MeasureSrbm(params_, x_);
   gait_.Fill(step * dt_s_, x_, foothold_, horizon_, dt_s_, &input->schedule);
   WalkingHeuristic(params_, input->measured, command_, TerrainPlane(), BodyAlignment::kLevel,
                    horizon_, dt_s_, &input->heuristic);
@@ -206,7 +199,7 @@ void TrotDriver::Prepare(int step, PlannerInput* input) {
 
 void TrotDriver::Advance(const PlannerInput& input, const PlannerOutput& output) {
   const Input u = output.status == PlannerStatus::kOk ? output.forces[0] : Input::Zero();
-  x_ = Integrate(params_, x_, u, input.schedule.foot_position_world[0],
+  x_ = IntegrateSrbm(params_, x_, u, input.schedule.foot_position_world[0],
                  input.schedule.in_contact[0], dt_s_, 4);
   x_.segment<4>(kQuat).normalize();
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Test-only helpers for the MPC tests: an RK4 integrator of the nonlinear SRBM (eq. 11), a small
+// Test-only helpers for the MPC tests (the plant is common/mpc/srbm_integrator.hpp): a small
 // contact schedule and foothold helper (stand, trot, leap; footholds under the hips projected on
 // the terrain), and a closed-loop runner (MPC re-run every step, its first forces held over the
 // step). Not product code: the real gait scheduler is common/gait.
@@ -11,12 +11,6 @@
 #include "common/mpc/tv_mpc.hpp"
 
 namespace tvmpc::mpc::testing {
-
-// `substeps` RK4 steps over `duration` (common/mpc/srbm_integrator.hpp: IntegrateSrbm).
-State Integrate(const SrbmParams& params, const State& x, const Input& u, const FootPositions& feet,
-                const ContactFlags& contact, double duration, int substeps);
-
-MeasuredState ToMeasured(const SrbmParams& params, const State& x);
 
 // Hip positions in the body frame (FR, FL, HR, HL) with the footstep's lateral offset: (±0.19,
 // ±0.114, 0).
