@@ -13,30 +13,23 @@
 
 #include <Eigen/Dense>
 
-#include "common/math/friction_pyramid.hpp"
-#include "common/mpc/planner_interface.hpp"
-#include "common/mpc/srbm.hpp"
+#include "common/mpc/horizon_model.hpp"
 #include "common/qp/problem.hpp"
 
 namespace tvmpc::mpc {
 
-inline constexpr int kRowsPerFoot = math::kFrictionFaces + 1;
-
-using BdReduced = Eigen::Matrix<double, kStateSize, Eigen::Dynamic, 0, kStateSize, kInputSize>;
-
 // Scratch for one horizon; lives in the planner, sized at construction.
 struct CondensedQpWorkspace {
-  std::array<DiscreteModel, kMaxHorizon> discrete;
-  std::array<BdReduced, kMaxHorizon> bd;             // Bd_k restricted to the stance legs' columns
-  std::array<int, kMaxHorizon + 1> var_offset{};     // first QP variable of step k; [N] = total
-  std::array<int, kMaxHorizon + 1> row_offset{};     // first constraint row of step k; [N] = total
+  HorizonModel model;                                // Ad_k, reduced Bd_k, cd_k, offsets
   std::array<State, kMaxHorizon + 1> free_response;  // x̄: trajectory with U = 0 (A_qp x0 + C_qp)
   std::array<State, kMaxHorizon + 1> costate;        // λ of the gradient recursion
   std::array<Matrix13, kMaxHorizon + 1> cost_to_go;  // P_m = L + Ad_mᵀ P_{m+1} Ad_m
 };
 
 // Number of QP variables / rows a schedule produces (to size the Problem before BuildCondensedQp).
-void CondensedQpSize(const HorizonSchedule& schedule, int* num_variables, int* num_rows);
+inline void CondensedQpSize(const HorizonSchedule& schedule, int* num_variables, int* num_rows) {
+  HorizonSize(schedule, num_variables, num_rows);
+}
 
 // Builds the QP for initial state x0, linearization points x_lin[0..N−1] (the model of step n is
 // linearized at x_lin[n] with the foot positions of step n) and tracking reference x_ref[1..N]
@@ -52,8 +45,10 @@ bool BuildCondensedQp(const SrbmParams& params, const State& weights_diagonal, d
 // Predicted states x_1..x_N from the discrete models of the last BuildCondensedQp and a QP solution
 // `u_qp` (size = num variables); writes the full 12-force inputs (zeros for swing legs) and
 // states[0] = x0.
-void RolloutCondensed(const HorizonSchedule& schedule, const CondensedQpWorkspace& ws,
-                      const State& x0, const Eigen::Ref<const Eigen::VectorXd>& u_qp, Input* forces,
-                      State* states);
+inline void RolloutCondensed(const HorizonSchedule& schedule, const CondensedQpWorkspace& ws,
+                             const State& x0, const Eigen::Ref<const Eigen::VectorXd>& u_qp,
+                             Input* forces, State* states) {
+  RolloutHorizon(schedule, ws.model, x0, u_qp, forces, states);
+}
 
 }  // namespace tvmpc::mpc

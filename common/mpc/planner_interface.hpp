@@ -12,7 +12,7 @@
 
 namespace tvmpc::mpc {
 
-inline constexpr int kMaxHorizon = 40;
+inline constexpr int kMaxHorizon = 160;  // the published MpcPlan_ carries at most its first 40 steps
 inline constexpr int kStateSize = 13;
 inline constexpr int kInputSize = 12;
 inline constexpr int kNumLegs = 4;

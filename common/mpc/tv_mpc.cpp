@@ -48,15 +48,20 @@ void NormalizeQuaternionInto(const Eigen::Vector4d& hemisphere, State* x) {
 TvMpc::TvMpc(const TvMpcConfig& config)
     : config_((ValidateTvMpcConfig(config), config)),
       weights_(config.weights.StateDiagonal()),
-      solver_(kInputSize * config.horizon, kRowsPerFoot * kNumLegs * config.horizon,
-              SolverSettings(config)) {
+      solver_kind_(ResolvedQpSolver(config)) {
   const int max_n = kInputSize * config_.horizon;
   const int max_m = kRowsPerFoot * kNumLegs * config_.horizon;
+  if (solver_kind_ == QpSolverKind::kRiccatiIpm) {
+    ipm_ = std::make_unique<RiccatiIpm>(config_.horizon);
+    warm_forces_.setZero(max_n);
+  } else {
+    dense_ = std::make_unique<qp::Solver>(max_n, max_m, SolverSettings(config));
+  }
   result_.x.setZero(max_n);
   result_.z.setZero(max_n);
   result_.y.setZero(max_m);
   workspace_ = std::make_unique<CondensedQpWorkspace>();
-  for (auto& s : workspace_->bd) s.resize(kStateSize, kInputSize);
+  for (auto& s : workspace_->model.bd) s.resize(kStateSize, kInputSize);
   local_schedule_ = std::make_unique<HorizonSchedule>();
 }
 
@@ -146,16 +151,17 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
   int n_vars = 0;
   int n_rows = 0;
   CondensedQpSize(schedule, &n_vars, &n_rows);
-  qp::Problem* problem = ProblemFor(n_vars, n_rows);
-  last_problem_ = problem;
-  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, schedule, x0,
-                        x_lin_local_.data(), x_ref_local_.data(), workspace_.get(), problem)) {
+  x0_local_ = x0;
+  has_built_ = true;
+  const bool built = solver_kind_ == QpSolverKind::kRiccatiIpm
+                         ? SolveStageWise(schedule, x0, !last_restarted_)
+                         : SolveCondensed(schedule, x0, n_vars, n_rows);
+  output->qp_iterations = result_.iterations;
+  if (!built) {
     has_previous_ = false;
     return finish(PlannerStatus::kInvalidInput);
   }
-  const qp::Status qp_status = solver_.Solve(*problem, &result_);
-  output->qp_iterations = result_.iterations;
-  if (qp_status != qp::Status::kOptimal) {
+  if (result_.status != qp::Status::kOptimal) {
     has_previous_ = false;
     return finish(PlannerStatus::kQpFailed);
   }
@@ -165,15 +171,82 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
     output->predicted[n] = ShiftOrigin(output->predicted[n], -origin, m);
     previous_prediction_[n] = output->predicted[n];
   }
+  for (int k = 0; k < N; ++k) previous_forces_[k] = output->forces[k];
   has_previous_ = true;
   return finish(PlannerStatus::kOk);
 }
 
+bool TvMpc::SolveCondensed(const HorizonSchedule& schedule, const State& x0, int n_vars,
+                           int n_rows) {
+  qp::Problem* problem = ProblemFor(n_vars, n_rows);
+  last_problem_ = problem;
+  if (!BuildCondensedQp(config_.body, weights_, config_.weights.force, schedule, x0,
+                        x_lin_local_.data(), x_ref_local_.data(), workspace_.get(), problem)) {
+    return false;
+  }
+  dense_->Solve(*problem, &result_);
+  return true;
+}
+
+bool TvMpc::SolveStageWise(const HorizonSchedule& schedule, const State& x0, bool warm) {
+  last_problem_ = nullptr;
+  const int N = schedule.horizon;
+  for (int k = 1; k <= N; ++k) {
+    if (!x_ref_local_[k].allFinite()) return false;
+  }
+  if (!x0.allFinite() ||
+      !DiscretizeHorizon(config_.body, schedule, x_lin_local_.data(), &workspace_->model)) {
+    return false;
+  }
+  // Warm start: the previous plan shifted by one step (eq. 19's guess) for the feet in contact
+  // then and now; NaN (no guess: the solver's nominal force) for the others.
+  const HorizonModel& model = workspace_->model;
+  const int n = model.var_offset[N];
+  auto guess = warm_forces_.head(n);
+  if (warm) {
+    for (int k = 0; k < N; ++k) {
+      int var = model.var_offset[k];
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (!schedule.in_contact[k][leg]) continue;
+        const Eigen::Vector3d f = k + 1 < N ? Eigen::Vector3d(previous_forces_[k + 1].segment<3>(3 * leg))
+                                            : Eigen::Vector3d::Zero();
+        guess.segment<3>(var) = f.squaredNorm() > 0 ? f : Eigen::Vector3d::Constant(NAN);
+        var += 3;
+      }
+    }
+  }
+  StageQp qp;
+  qp.schedule = &schedule;
+  qp.model = &model;
+  qp.x0 = x0;
+  qp.x_ref = x_ref_local_.data();
+  qp.weights = weights_;
+  qp.force_weight = config_.weights.force;
+  ipm_->Solve(qp, warm ? &warm_forces_ : nullptr, &result_);
+  return result_.status != qp::Status::kInvalidInput;
+}
+
+bool TvMpc::CondensedQpOfLastUpdate(qp::Problem* problem) const {
+  if (!has_built_) return false;
+  int n = 0;
+  int m = 0;
+  CondensedQpSize(*local_schedule_, &n, &m);
+  problem->Resize(n, m);
+  auto ws = std::make_unique<CondensedQpWorkspace>();
+  return BuildCondensedQp(config_.body, weights_, config_.weights.force, *local_schedule_,
+                          x0_local_, x_lin_local_.data(), x_ref_local_.data(), ws.get(), problem);
+}
+
 void WriteLastQpJson(const TvMpc& mpc, const std::string& path) {
-  if (mpc.last_problem() == nullptr) {
+  if (mpc.last_problem() != nullptr) {
+    qp::WriteProblemJson(*mpc.last_problem(), path);
+    return;
+  }
+  qp::Problem problem;
+  if (!mpc.CondensedQpOfLastUpdate(&problem)) {
     throw std::runtime_error("WriteLastQpJson(" + path + "): the TV-MPC has not built a QP yet");
   }
-  qp::WriteProblemJson(*mpc.last_problem(), path);
+  qp::WriteProblemJson(problem, path);
 }
 
 }  // namespace tvmpc::mpc

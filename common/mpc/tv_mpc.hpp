@@ -21,6 +21,7 @@
 
 #include "common/mpc/condensed_qp.hpp"
 #include "common/mpc/planner_interface.hpp"
+#include "common/mpc/riccati_ipm.hpp"
 #include "common/mpc/tv_mpc_config.hpp"
 #include "common/qp/solver.hpp"
 
@@ -42,8 +43,14 @@ class TvMpc final : public Planner {
   void Reset() { has_previous_ = false; }
 
   const TvMpcConfig& config() const { return config_; }
-  // The QP of the last Update (nullptr before the first one): for --dump-qp and tests.
+  // The solver this planner runs (config.qp_solver, auto resolved by the horizon).
+  QpSolverKind solver() const { return solver_kind_; }
+  // The condensed QP of the last Update (nullptr before the first one, and always with the
+  // riccati_ipm solver, which never forms it): for --dump-qp and tests.
   const qp::Problem* last_problem() const { return last_problem_; }
+  // The condensed QP of the last Update, built afresh (either solver): for --dump-qp with the
+  // stage-wise solver. Diagnostic path: allocates. False before the first successful build.
+  bool CondensedQpOfLastUpdate(qp::Problem* problem) const;
   const qp::Result& last_result() const { return result_; }
   // Linearization points x*_{k−1}[0..N−1] and tracking references x_ref[1..N] of the last Update.
   const std::array<State, kMaxHorizon + 1>& linearization() const { return x_lin_; }
@@ -55,10 +62,15 @@ class TvMpc final : public Planner {
 
  private:
   qp::Problem* ProblemFor(int n, int m);
+  bool SolveCondensed(const HorizonSchedule& schedule, const State& x0, int n_vars, int n_rows);
+  bool SolveStageWise(const HorizonSchedule& schedule, const State& x0, bool warm);
 
   TvMpcConfig config_;
   State weights_;
-  qp::Solver solver_;
+  QpSolverKind solver_kind_;
+  std::unique_ptr<qp::Solver> dense_;  // dense_active_set only
+  std::unique_ptr<RiccatiIpm> ipm_;    // riccati_ipm only
+  Eigen::VectorXd warm_forces_;        // riccati_ipm: the previous plan shifted by one step
   qp::Result result_;
   std::unique_ptr<CondensedQpWorkspace> workspace_;  // ~200 kB: on the heap, not in the object
   struct CachedProblem {
@@ -72,8 +84,11 @@ class TvMpc final : public Planner {
   const qp::Problem* last_problem_ = nullptr;
 
   bool has_previous_ = false;
+  bool has_built_ = false;  // an Update got as far as posing its QP
+  State x0_local_ = State::Zero();
   bool last_restarted_ = true;
   std::array<State, kMaxHorizon + 1> previous_prediction_{};
+  std::array<Input, kMaxHorizon> previous_forces_{};
   std::array<State, kMaxHorizon + 1> x_lin_{};
   std::array<State, kMaxHorizon + 1> x_ref_{};
   // The same and the schedule in the frame of the QP: world axes, origin at the measured CoM.
@@ -86,9 +101,10 @@ class TvMpc final : public Planner {
 // world origin (r − o, L2 − m o × ṙ); ShiftOrigin(x, −o, m) undoes it.
 State ShiftOrigin(const State& x, const Eigen::Vector3d& origin_world, double mass_kg);
 
-// Writes the QP of the last Update as JSON (qp::WriteProblemJson format) for the planner service's
-// --dump-qp. Setup/diagnostic path, not real time: allocates, and throws std::runtime_error naming
-// the file on failure or when no QP has been built yet.
+// Writes the condensed QP of the last Update as JSON (qp::WriteProblemJson format) for the planner
+// service's --dump-qp, whichever solver solved it. Setup/diagnostic path, not real time:
+// allocates, and throws std::runtime_error naming the file on failure or when no QP has been built
+// yet.
 void WriteLastQpJson(const TvMpc& mpc, const std::string& path);
 
 // Normalizes the quaternion of x and flips its sign into the hemisphere of `hemisphere` (q·h ≥ 0).

@@ -20,6 +20,21 @@ State MpcWeights::StateDiagonal() const {
   return d;
 }
 
+const char* ToString(QpSolverKind kind) {
+  switch (kind) {
+    case QpSolverKind::kAuto: return "auto";
+    case QpSolverKind::kDenseActiveSet: return "dense_active_set";
+    case QpSolverKind::kRiccatiIpm: return "riccati_ipm";
+  }
+  return "invalid";
+}
+
+QpSolverKind ResolvedQpSolver(const TvMpcConfig& config) {
+  if (config.qp_solver != QpSolverKind::kAuto) return config.qp_solver;
+  return config.horizon >= kRiccatiCrossoverHorizon ? QpSolverKind::kRiccatiIpm
+                                                    : QpSolverKind::kDenseActiveSet;
+}
+
 void ValidateTvMpcConfig(const TvMpcConfig& c) {
   Require(
       c.horizon >= 2 && c.horizon <= kMaxHorizon, "horizon",
@@ -101,6 +116,12 @@ TvMpcConfig LoadTvMpcConfig(const config::Node& node) {
   node.Check(c.fz_max_n > 0, "fz_max_n", "a positive force limit [N]");
   c.qp_max_iterations = node.GetOr<int>("qp_max_iterations", c.qp_max_iterations);
   node.Check(c.qp_max_iterations >= 1, "qp_max_iterations", "at least 1");
+  if (node.Has("qp_solver")) {
+    c.qp_solver = node.GetEnum<QpSolverKind>(
+        "qp_solver", {{"auto", QpSolverKind::kAuto},
+                      {"dense_active_set", QpSolverKind::kDenseActiveSet},
+                      {"riccati_ipm", QpSolverKind::kRiccatiIpm}});
+  }
   node.Finish();
   try {
     ValidateTvMpcConfig(c);

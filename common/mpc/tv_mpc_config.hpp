@@ -28,6 +28,17 @@ struct MpcWeights {
   State StateDiagonal() const;
 };
 
+// The QP solver of the TV-MPC. Both solve the same QP to the same optimum (tested to 1e-6):
+//   dense_active_set — condense (eliminate the states, condensed_qp.hpp) and solve the dense
+//                      12N-variable QP by the active-set method (common/qp); cost grows as N²–N³.
+//   riccati_ipm      — keep the stage structure and solve by an interior point whose Newton steps
+//                      are Riccati recursions (riccati_ipm.hpp); cost grows as N.
+//   auto             — riccati_ipm from kRiccatiCrossoverHorizon steps on, dense_active_set below
+//                      (the crossover measured by mpc_bench, docs/benchmarks.md).
+enum class QpSolverKind { kAuto, kDenseActiveSet, kRiccatiIpm };
+inline constexpr int kRiccatiCrossoverHorizon = 5;
+const char* ToString(QpSolverKind kind);
+
 struct TvMpcConfig {
   int horizon = 10;  // N steps, 2..kMaxHorizon
   double dt_s =
@@ -40,8 +51,12 @@ struct TvMpcConfig {
   double friction_mu =
       0.4;  // default μ for schedules built from this config (the schedule carries μ per foot)
   double fz_max_n = 120.0;  // default normal-force limit per foot [N]
-  int qp_max_iterations = 500;
+  int qp_max_iterations = 500;  // the dense active set's iteration limit
+  QpSolverKind qp_solver = QpSolverKind::kAuto;
 };
+
+// The solver `config` runs: its qp_solver, with auto resolved by the horizon.
+QpSolverKind ResolvedQpSolver(const TvMpcConfig& config);
 
 // Throws std::invalid_argument naming the field (horizon < 2 or > kMaxHorizon, dt ≤ 0, mass ≤ 0,
 // inertia not symmetric positive definite, negative or non-finite weights, force weight ≤ 0, blend
@@ -52,7 +67,8 @@ void ValidateTvMpcConfig(const TvMpcConfig& config);
 // error):
 //   horizon, dt_s, mass_kg, inertia_body_kg_m2 (3 = diagonal, or 9 row-major), gravity_m_s2 (3),
 //   weights: {position (3), velocity (3), angular_momentum (3), quaternion (4), force},
-//   reference_blend, friction_mu, fz_max_n, qp_max_iterations.
+//   reference_blend, friction_mu, fz_max_n, qp_max_iterations, qp_solver (auto |
+//   dense_active_set | riccati_ipm).
 // Calls node.Finish() and ValidateTvMpcConfig; config errors come back as config::ConfigError
 // naming the key.
 TvMpcConfig LoadTvMpcConfig(const config::Node& node);

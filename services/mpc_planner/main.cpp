@@ -98,10 +98,10 @@ int Run(const service::Options& options, const PlannerConfig& cfg, const Flags& 
     }
     heartbeat.SetTick(in.tick);
     heartbeat.RecordLoopTime(static_cast<double>(service::MonotonicNs() - start_ns) * 1e-3);
-    if (dumping && out.solved && core.last_problem() != nullptr) {
+    if (dumping && out.solved) {
       const std::string path = flags.dump_qp_dir + "/qp_" + std::to_string(in.tick) + ".json";
       try {
-        qp::WriteProblemJson(*core.last_problem(), path);
+        core.WriteLastQpJson(path);
       } catch (const std::exception& e) {
         log.Error("--dump-qp disabled", {{"error", e.what()}});
         dumping = false;

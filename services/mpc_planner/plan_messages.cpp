@@ -1,5 +1,6 @@
 #include "services/mpc_planner/plan_messages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -136,13 +137,15 @@ void ToMsg(const Plan& plan, msg::MpcPlan* out) {
   out->tick = plan.tick;
   out->stamp_ns = plan.stamp_ns;
   out->dt = plan.dt_s;
-  out->horizon = plan.horizon;
-  for (int k = 0; k < plan.horizon; ++k) {
+  // The message carries the first msg::kMaxHorizon steps of a longer plan (what the WBC follows).
+  const int steps = std::min(plan.horizon, msg::kMaxHorizon);
+  out->horizon = steps;
+  for (int k = 0; k < steps; ++k) {
     const auto ks = static_cast<size_t>(k);
     for (int i = 0; i < mpc::kInputSize; ++i) out->forces[k * mpc::kInputSize + i] = plan.forces[ks](i);
     for (int leg = 0; leg < kNumLegs; ++leg) out->contact_schedule[k * kNumLegs + leg] = plan.contact[ks][static_cast<size_t>(leg)] ? 1 : 0;
   }
-  for (int k = 0; k <= plan.horizon; ++k) {
+  for (int k = 0; k <= steps; ++k) {
     for (int i = 0; i < mpc::kStateSize; ++i) {
       out->predicted_states[k * mpc::kStateSize + i] = plan.predicted[static_cast<size_t>(k)](i);
     }

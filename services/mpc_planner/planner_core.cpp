@@ -6,6 +6,7 @@
 
 #include "common/mpc/convex_mpc.hpp"
 #include "common/mpc/tv_mpc.hpp"
+#include "common/qp/problem_io.hpp"
 
 namespace tvmpc::planner {
 
@@ -45,9 +46,17 @@ PlannerCore::~PlannerCore() = default;
 
 const char* PlannerCore::planner_name() const { return planner_->name(); }
 
-const qp::Problem* PlannerCore::last_problem() const {
-  if (config_.planner == PlannerChoice::kTvMpc) return static_cast<const mpc::TvMpc&>(*planner_).last_problem();
-  return static_cast<const mpc::ConvexMpc&>(*planner_).last_problem();
+bool PlannerCore::WriteLastQpJson(const std::string& path) const {
+  if (config_.planner == PlannerChoice::kTvMpc) {
+    qp::Problem problem;
+    if (!static_cast<const mpc::TvMpc&>(*planner_).CondensedQpOfLastUpdate(&problem)) return false;
+    qp::WriteProblemJson(problem, path);
+    return true;
+  }
+  const qp::Problem* problem = static_cast<const mpc::ConvexMpc&>(*planner_).last_problem();
+  if (problem == nullptr) return false;
+  qp::WriteProblemJson(*problem, path);
+  return true;
 }
 
 bool PlannerCore::IsPlanTick(std::uint64_t tick) const {

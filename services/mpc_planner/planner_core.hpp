@@ -13,6 +13,7 @@
 // A tick lower than the last planned one (simulator reset) starts over as after construction.
 // Step() neither throws nor allocates after warm-up (each QP size met once).
 #include <array>
+#include <string>
 #include <cstdint>
 #include <memory>
 
@@ -131,8 +132,9 @@ class PlannerCore {
   bool IsPlanTick(std::uint64_t tick) const;
   const PlannerConfig& config() const { return config_; }
   const char* planner_name() const;
-  // The QP of the last solve (nullptr before the first one), for --dump-qp.
-  const qp::Problem* last_problem() const;
+  // Writes the (condensed) QP of the last solve as JSON, for --dump-qp; false before the first
+  // solve. Diagnostic path: allocates, throws std::runtime_error naming the file on a write error.
+  bool WriteLastQpJson(const std::string& path) const;
   const gait::GaitScheduler* scheduler() const { return scheduler_.get(); }
   const mpc::PlannerInput& planner_input() const { return planner_input_; }  // the last solve's (tests)
   int degraded_count() const { return degraded_count_; }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <utility>
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "common/mpc/heuristics.hpp"
@@ -52,8 +54,11 @@ State Standing(const SrbmParams& params, const Eigen::Vector3d& r, const Eigen::
   return MakeState(params, r, Eigen::Vector3d::Zero(), q, Eigen::Vector3d::Zero());
 }
 
-TEST(ClosedLoop, StandRecoversFromAPush) {
-  TvMpc mpc{TvMpcConfig{}};
+// Every test runs with both QP solvers.
+class ClosedLoop : public testing::BothSolvers {};
+
+TEST_P(ClosedLoop, StandRecoversFromAPush) {
+  TvMpc mpc{Config()};
   TestGait gait(TestGaitSpec{});
   const Eigen::Vector3d target(0, 0, 0.29);
   State x0 =
@@ -106,8 +111,8 @@ TrotResult RunTrot(TvMpc* mpc, TestGaitSpec spec, const LocomotionCommand& cmd,
   return RunTrot(mpc, mpc->config(), spec, cmd, ground, alignment, x0, steps);
 }
 
-TEST(ClosedLoop, TrotAtHalfMetrePerSecond) {
-  TvMpc mpc{TvMpcConfig{}};
+TEST_P(ClosedLoop, TrotAtHalfMetrePerSecond) {
+  TvMpc mpc{Config()};
   TestGaitSpec spec;
   spec.pattern = TestPattern::kTrot;
   LocomotionCommand cmd;
@@ -127,8 +132,8 @@ TEST(ClosedLoop, TrotAtHalfMetrePerSecond) {
   EXPECT_LT(r.log.max_friction_violation_n, kPyramidTolerance);
 }
 
-TEST(ClosedLoop, TrotAtTwoRadiansPerSecondYawRate) {
-  TvMpc mpc{TvMpcConfig{}};
+TEST_P(ClosedLoop, TrotAtTwoRadiansPerSecondYawRate) {
+  TvMpc mpc{Config()};
   TestGaitSpec spec;
   spec.pattern = TestPattern::kTrot;
   LocomotionCommand cmd;
@@ -154,8 +159,8 @@ TEST(ClosedLoop, TrotAtTwoRadiansPerSecondYawRate) {
   EXPECT_LT(r.log.max_friction_violation_n, kPyramidTolerance);
 }
 
-TEST(ClosedLoop, TrotUpAThirtyDegreeSlopeWithTheBodyAligned) {
-  TvMpc mpc{TvMpcConfig{}};
+TEST_P(ClosedLoop, TrotUpAThirtyDegreeSlopeWithTheBodyAligned) {
+  TvMpc mpc{Config()};
   const double slope = 30.0 * M_PI / 180.0;
   const TerrainPlane plane = TerrainPlane::Tilted(0.0, 0.0, -slope);  // rises towards +x
   TestGaitSpec spec;
@@ -182,8 +187,8 @@ TEST(ClosedLoop, TrotUpAThirtyDegreeSlopeWithTheBodyAligned) {
   EXPECT_LT(r.log.max_friction_violation_n, kPyramidTolerance);
 }
 
-TEST(ClosedLoop, TrotAlongAVValleySteeperThanFriction) {
-  TvMpc mpc{TvMpcConfig{}};
+TEST_P(ClosedLoop, TrotAlongAVValleySteeperThanFriction) {
+  TvMpc mpc{Config()};
   const double side = 30.0 * M_PI / 180.0;
   const double mu = 0.4;
   ASSERT_GT(std::tan(side), mu);  // a single foot could not hold a vertical force
@@ -223,8 +228,8 @@ TEST(ClosedLoop, TrotAlongAVValleySteeperThanFriction) {
   EXPECT_LT(r.log.max_friction_violation_n, kPyramidTolerance);
 }
 
-TEST(ClosedLoop, LeapOntoAHigherPitchedPlane) {
-  TvMpcConfig config;
+TEST_P(ClosedLoop, LeapOntoAHigherPitchedPlane) {
+  TvMpcConfig config = Config();
   config.horizon = 24;
   TvMpc mpc(config);
   const double dt = config.dt_s;
@@ -289,11 +294,11 @@ TEST(ClosedLoop, LeapOntoAHigherPitchedPlane) {
   EXPECT_LT(log.max_friction_violation_n, kPyramidTolerance);
 }
 
-TEST(ClosedLoop, BalancesOnItsSideAtNinetyDegreesRoll) {
+TEST_P(ClosedLoop, BalancesOnItsSideAtNinetyDegreesRoll) {
   // Body rolled by 90° (the Euler-angle singularity of roll/pitch/yaw-rate models does not exist
   // here); the ground is the plane the body's side faces, i.e. a wall in body coordinates. Feet
   // under the body corners.
-  TvMpc mpc{TvMpcConfig{}};
+  TvMpc mpc{Config()};
   const Eigen::Quaterniond q_side(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
   const Eigen::Vector3d target(0, 0, 0.2);
   TestGaitSpec spec;  // stand on flat ground
@@ -334,7 +339,7 @@ std::pair<TrotResult, TrotResult> RunTvAndConvex(
 // The paper's claim against the yaw-only convex MPC of [16], same inputs, same scenario: on a 30°
 // slope the baseline's world-z pyramid lets its forces leave the feet's plane pyramids, and its
 // small-angle model tracks the plane-aligned body worse.
-TEST(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
+TEST_P(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
   const double slope = 30.0 * M_PI / 180.0;
   const TerrainPlane plane = TerrainPlane::Tilted(0.0, 0.0, -slope);
   TestGaitSpec spec;
@@ -345,7 +350,7 @@ TEST(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
   cmd.velocity_world = 0.3 * plane.rotation.col(0);
   cmd.yaw_rate_rad_s = 1.0;
   const Eigen::Quaterniond q_plane = PlaneAlignedOrientation(plane.normal(), 0, 0, 0);
-  const TvMpcConfig config;
+  const TvMpcConfig config = Config();
   const State x0 = Standing(config.body, plane.point_world + 0.29 * plane.normal(), q_plane);
   const int steps = 80;
   const auto [a, b] = RunTvAndConvex(config, spec, cmd, plane, BodyAlignment::kPlane, x0, steps);
@@ -381,13 +386,13 @@ TEST(ClosedLoop, OnThirtyDegreeSlopeTvMpcTracksBetterThanConvexMpc) {
 
 // High yaw rate on flat ground while walking: the baseline drops the gyroscopic term and holds the
 // yaw of the measured state over the horizon, which costs it roll/pitch.
-TEST(ClosedLoop, AtFourRadiansPerSecondYawRateTvMpcTracksBetterThanConvexMpc) {
+TEST_P(ClosedLoop, AtFourRadiansPerSecondYawRateTvMpcTracksBetterThanConvexMpc) {
   TestGaitSpec spec;
   spec.pattern = TestPattern::kTrot;
   LocomotionCommand cmd;
   cmd.velocity_world = Eigen::Vector3d(0.3, 0, 0);
   cmd.yaw_rate_rad_s = 4.0;
-  const TvMpcConfig config;
+  const TvMpcConfig config = Config();
   const State x0 =
       Standing(config.body, Eigen::Vector3d(0, 0, 0.29), Eigen::Quaterniond::Identity());
   const int steps = 80;
@@ -425,6 +430,8 @@ TEST(ClosedLoop, AtFourRadiansPerSecondYawRateTvMpcTracksBetterThanConvexMpc) {
   EXPECT_LT(r_tv, 0.05);
 }
 #endif
+
+INSTANTIATE_TEST_SUITE_P(Solvers, ClosedLoop, testing::kBothSolvers, testing::SolverName);
 
 }  // namespace
 }  // namespace tvmpc::mpc

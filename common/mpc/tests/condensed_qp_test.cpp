@@ -18,53 +18,9 @@
 namespace tvmpc::mpc {
 namespace {
 
-struct Fixture {
-  SrbmParams params;
-  HorizonSchedule schedule;
-  State x0;
-  std::array<State, kMaxHorizon + 1> x_lin;
-  std::array<State, kMaxHorizon + 1> x_ref;
-  State weights;
-  double force_weight = 1e-4;
-};
+using Fixture = testing::RandomQpFixture;
 
-Fixture MakeFixture(int horizon, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Fixture f;
-  f.schedule.horizon = horizon;
-  f.schedule.dt_s = 0.026;
-  const Eigen::Quaterniond q0 =
-      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
-  f.x0 = MakeState(f.params, Eigen::Vector3d(0, 0, 0.29), Eigen::Vector3d(0.5, 0, 0), q0,
-                   Eigen::Vector3d(0.2, -0.1, 1.0));
-  for (int k = 0; k < horizon; ++k) {
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      // A pattern with all-swing, partial and full stance steps.
-      f.schedule.in_contact[k][leg] = ((k + leg) % 3) != 0;
-      f.schedule.foot_position_world[k][leg] = Eigen::Vector3d(
-          (leg < 2 ? 0.19 : -0.19) + 0.02 * k, (leg % 2 ? 0.11 : -0.11), 0.05 * u(rng));
-      const Eigen::Vector3d n = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1).normalized();
-      Eigen::Vector3d tx = (Eigen::Vector3d::UnitX() - n.x() * n).normalized();
-      f.schedule.plane_rotation[k][leg].col(0) = tx;
-      f.schedule.plane_rotation[k][leg].col(1) = n.cross(tx);
-      f.schedule.plane_rotation[k][leg].col(2) = n;
-      f.schedule.mu[k][leg] = 0.4 + 0.3 * u(rng);
-      f.schedule.fz_max_n[k][leg] = 120;
-    }
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) f.schedule.in_contact[1][leg] = false;  // a flight step
-  for (int k = 0; k <= horizon; ++k) {
-    f.x_lin[k] =
-        MakeState(f.params, Eigen::Vector3d(0.013 * k, 0, 0.29), Eigen::Vector3d(0.5, 0, 0),
-                  q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ())),
-                  Eigen::Vector3d(0, 0, 0.8));
-    f.x_ref[k] = f.x_lin[k];
-    f.x_ref[k].head<3>() += Eigen::Vector3d(0.01, -0.02, 0.01);
-  }
-  f.weights << 20, 20, 50, 1, 1, 1, 1, 1, 1, 200, 200, 200, 200;
-  return f;
-}
+Fixture MakeFixture(int horizon, unsigned seed) { return testing::MakeRandomQpFixture(horizon, seed); }
 
 double TrueCost(const Fixture& f, const CondensedQpWorkspace& ws, const Eigen::VectorXd& U) {
   std::array<Input, kMaxHorizon> forces;
@@ -180,8 +136,8 @@ TEST(CondensedQp, FrictionRowsAreTheInscribedPyramidOfEachFootPlane) {
   CondensedQpWorkspace ws;
   ASSERT_TRUE(Build(f, &ws, &problem));
   for (int k = 0; k < f.schedule.horizon; ++k) {
-    int var = ws.var_offset[k];
-    int row = ws.row_offset[k];
+    int var = ws.model.var_offset[k];
+    int row = ws.model.row_offset[k];
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!f.schedule.in_contact[k][leg]) continue;
       const Eigen::Matrix3d& R = f.schedule.plane_rotation[k][leg];
@@ -204,24 +160,42 @@ TEST(CondensedQp, FrictionRowsAreTheInscribedPyramidOfEachFootPlane) {
 }
 
 TEST(TvMpc, DumpsTheLastQpAsJsonThatReadsBackIdentically) {
-  TvMpcConfig config;
-  TvMpc mpc(config);
-  EXPECT_THROW(WriteLastQpJson(mpc, "/tmp/never_written.json"), std::runtime_error);
-  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.3, 0, 0),
-                             0.0);
-  PlannerInput input;
-  PlannerOutput output;
-  driver.Prepare(0, &input);
-  ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
-  const std::string path = std::string(TVMPC_BINARY_DIR) + "/mpc_dump_test_qp.json";
-  WriteLastQpJson(mpc, path);
-  const qp::Problem back = qp::ReadProblemJson(path);
-  const qp::Problem& p = *mpc.last_problem();
-  EXPECT_EQ(back.num_variables(), p.num_variables());
-  EXPECT_EQ(back.num_constraints(), p.num_constraints());
-  EXPECT_LT((back.H - p.H).cwiseAbs().maxCoeff(), 1e-9 * p.H.cwiseAbs().maxCoeff());
-  EXPECT_LT((back.A - p.A).cwiseAbs().maxCoeff(), 1e-12);
-  std::remove(path.c_str());
+  for (QpSolverKind solver : {QpSolverKind::kDenseActiveSet, QpSolverKind::kRiccatiIpm}) {
+    SCOPED_TRACE(ToString(solver));
+    TvMpcConfig config;
+    config.qp_solver = solver;
+    TvMpc mpc(config);
+    EXPECT_THROW(WriteLastQpJson(mpc, "/tmp/never_written.json"), std::runtime_error);
+    testing::TrotDriver driver(config.body, config.horizon, config.dt_s,
+                               Eigen::Vector3d(0.3, 0, 0), 0.0);
+    PlannerInput input;
+    PlannerOutput output;
+    driver.Prepare(0, &input);
+    ASSERT_EQ(mpc.Update(input, &output), PlannerStatus::kOk);
+    const std::string path = std::string(TVMPC_BINARY_DIR) + "/mpc_dump_test_qp.json";
+    WriteLastQpJson(mpc, path);
+    const qp::Problem back = qp::ReadProblemJson(path);
+    qp::Problem p;
+    ASSERT_TRUE(mpc.CondensedQpOfLastUpdate(&p));
+    if (mpc.last_problem() != nullptr) {
+      EXPECT_EQ((mpc.last_problem()->H - p.H).cwiseAbs().maxCoeff(), 0.0);
+    }
+    EXPECT_EQ(back.num_variables(), p.num_variables());
+    EXPECT_EQ(back.num_constraints(), p.num_constraints());
+    EXPECT_LT((back.H - p.H).cwiseAbs().maxCoeff(), 1e-9 * p.H.cwiseAbs().maxCoeff());
+    EXPECT_LT((back.A - p.A).cwiseAbs().maxCoeff(), 1e-12);
+    // The dumped QP's optimum is the plan's first forces.
+    qp::Solver dense(p.num_variables(), p.num_constraints());
+    qp::Result r;
+    ASSERT_EQ(dense.Solve(back, &r), qp::Status::kOptimal);
+    int var = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!input.schedule.in_contact[0][leg]) continue;
+      EXPECT_LT((r.x.segment<3>(var) - output.forces[0].segment<3>(3 * leg)).norm(), 1e-4);
+      var += 3;
+    }
+    std::remove(path.c_str());
+  }
 }
 
 }  // namespace

@@ -114,9 +114,18 @@ TEST(Heuristics, VTerrainPicksTheHigherPlane) {
 TEST(TvMpcConfig, LoadsKeysAndRejectsBadValuesWithTheKeyNamed) {
   const TvMpcConfig c = LoadTvMpcConfig(config::Node::FromString(
       "horizon: 16\ndt_s: 0.02\nmass_kg: 10\ninertia_body_kg_m2: [0.1, 0.2, 0.3]\n"
-      "weights: {position: [1, 2, 3], force: 2.0e-5}\nreference_blend: 0.25\n",
+      "weights: {position: [1, 2, 3], force: 2.0e-5}\nreference_blend: 0.25\n"
+      "qp_solver: dense_active_set\n",
       "tv_mpc.yaml"));
   EXPECT_EQ(c.horizon, 16);
+  EXPECT_EQ(c.qp_solver, QpSolverKind::kDenseActiveSet);
+  EXPECT_EQ(ResolvedQpSolver(c), QpSolverKind::kDenseActiveSet);
+  // auto: the stage-wise solver from the measured crossover on.
+  TvMpcConfig automatic;
+  automatic.horizon = kRiccatiCrossoverHorizon;
+  EXPECT_EQ(ResolvedQpSolver(automatic), QpSolverKind::kRiccatiIpm);
+  automatic.horizon = kRiccatiCrossoverHorizon - 1;
+  EXPECT_EQ(ResolvedQpSolver(automatic), QpSolverKind::kDenseActiveSet);
   EXPECT_DOUBLE_EQ(c.dt_s, 0.02);
   EXPECT_DOUBLE_EQ(c.body.inertia_body(2, 2), 0.3);
   EXPECT_DOUBLE_EQ(c.weights.position.y(), 2.0);
@@ -140,6 +149,7 @@ TEST(TvMpcConfig, LoadsKeysAndRejectsBadValuesWithTheKeyNamed) {
   expect_error("reference_blend: 1.5\n", "reference_blend");
   expect_error("inertia_body_kg_m2: [0.1, -0.2, 0.3]\n", "inertia_body_kg_m2");
   expect_error("horizonn: 10\n", "horizonn");
+  expect_error("qp_solver: osqp\n", "qp_solver");
   TvMpcConfig bad;
   bad.horizon = kMaxHorizon + 1;
   EXPECT_THROW(ValidateTvMpcConfig(bad), std::invalid_argument);

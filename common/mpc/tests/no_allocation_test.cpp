@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <utility>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -29,29 +31,38 @@ TEST(NoAllocation, UpdateAndHeuristicsAfterWarmUp) {
   ASSERT_GE(Allocations() - before_probe, 1);
   probe.reset();
 
-  TvMpcConfig config;
-  TvMpc mpc(config);
-  testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.5, 0, 0),
-                             0.5);
-  PlannerInput input;
-  PlannerOutput output;
-  int64_t in_update = 0;
-  int64_t in_prepare = 0;  // the walking heuristic (eq. 30) and the test's schedule helper
-  int ok = 0;
-  for (int step = 0; step < 60; ++step) {
-    const bool measure = step >= 20;  // warm-up: one gait cycle and more
-    int64_t before = Allocations();
-    driver.Prepare(step, &input);
-    if (measure) in_prepare += Allocations() - before;
-    before = Allocations();
-    const PlannerStatus status = mpc.Update(input, &output);
-    if (measure) in_update += Allocations() - before;
-    ok += status == PlannerStatus::kOk ? 1 : 0;
-    driver.Advance(input, output);
+  // Both QP solvers; the stage-wise one also at a long horizon.
+  const std::pair<QpSolverKind, int> cases[] = {{QpSolverKind::kDenseActiveSet, 10},
+                                                {QpSolverKind::kRiccatiIpm, 10},
+                                                {QpSolverKind::kRiccatiIpm, 80}};
+  for (const auto& [solver, horizon] : cases) {
+    SCOPED_TRACE(std::string(ToString(solver)) + " N " + std::to_string(horizon));
+    TvMpcConfig config;
+    config.qp_solver = solver;
+    config.horizon = horizon;
+    TvMpc mpc(config);
+    testing::TrotDriver driver(config.body, config.horizon, config.dt_s,
+                               Eigen::Vector3d(0.5, 0, 0), 0.5);
+    auto input = std::make_unique<PlannerInput>();
+    auto output = std::make_unique<PlannerOutput>();
+    int64_t in_update = 0;
+    int64_t in_prepare = 0;  // the walking heuristic (eq. 30) and the test's schedule helper
+    int ok = 0;
+    for (int step = 0; step < 60; ++step) {
+      const bool measure = step >= 20;  // warm-up: one gait cycle and more
+      int64_t before = Allocations();
+      driver.Prepare(step, input.get());
+      if (measure) in_prepare += Allocations() - before;
+      before = Allocations();
+      const PlannerStatus status = mpc.Update(*input, output.get());
+      if (measure) in_update += Allocations() - before;
+      ok += status == PlannerStatus::kOk ? 1 : 0;
+      driver.Advance(*input, *output);
+    }
+    EXPECT_EQ(ok, 60);
+    EXPECT_EQ(in_prepare, 0) << "allocations in 40 heuristic/schedule fills after warm-up";
+    EXPECT_EQ(in_update, 0) << "allocations in 40 updates after warm-up";
   }
-  EXPECT_EQ(ok, 60);
-  EXPECT_EQ(in_prepare, 0) << "allocations in 40 heuristic/schedule fills after warm-up";
-  EXPECT_EQ(in_update, 0) << "allocations in 40 updates after warm-up";
 }
 
 TEST(NoAllocation, LinearizeDiscretizeCondenseAndRollout) {

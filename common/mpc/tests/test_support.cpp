@@ -1,6 +1,7 @@
 #include "common/mpc/tests/test_support.hpp"
 
 #include <cmath>
+#include <random>
 
 #include "common/math/friction_pyramid.hpp"
 #include "common/mpc/srbm_integrator.hpp"
@@ -205,6 +206,44 @@ void TrotDriver::Advance(const PlannerInput& input, const PlannerOutput& output)
   x_ = IntegrateSrbm(params_, x_, u, input.schedule.foot_position_world[0],
                  input.schedule.in_contact[0], dt_s_, 4);
   x_.segment<4>(kQuat).normalize();
+}
+
+RandomQpFixture MakeRandomQpFixture(int horizon, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RandomQpFixture f;
+  f.schedule.horizon = horizon;
+  f.schedule.dt_s = 0.026;
+  const Eigen::Quaterniond q0 =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  f.x0 = MakeState(f.params, Eigen::Vector3d(0, 0, 0.29), Eigen::Vector3d(0.5, 0, 0), q0,
+                   Eigen::Vector3d(0.2, -0.1, 1.0));
+  for (int k = 0; k < horizon; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      // A pattern with all-swing, partial and full stance steps.
+      f.schedule.in_contact[k][leg] = ((k + leg) % 3) != 0;
+      f.schedule.foot_position_world[k][leg] = Eigen::Vector3d(
+          (leg < 2 ? 0.19 : -0.19) + 0.02 * k, (leg % 2 ? 0.11 : -0.11), 0.05 * u(rng));
+      const Eigen::Vector3d n = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1).normalized();
+      Eigen::Vector3d tx = (Eigen::Vector3d::UnitX() - n.x() * n).normalized();
+      f.schedule.plane_rotation[k][leg].col(0) = tx;
+      f.schedule.plane_rotation[k][leg].col(1) = n.cross(tx);
+      f.schedule.plane_rotation[k][leg].col(2) = n;
+      f.schedule.mu[k][leg] = 0.4 + 0.3 * u(rng);
+      f.schedule.fz_max_n[k][leg] = 120;
+    }
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) f.schedule.in_contact[1][leg] = false;  // a flight step
+  for (int k = 0; k <= horizon; ++k) {
+    f.x_lin[k] =
+        MakeState(f.params, Eigen::Vector3d(0.013 * k, 0, 0.29), Eigen::Vector3d(0.5, 0, 0),
+                  q0 * Eigen::Quaterniond(Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d::UnitZ())),
+                  Eigen::Vector3d(0, 0, 0.8));
+    f.x_ref[k] = f.x_lin[k];
+    f.x_ref[k].head<3>() += Eigen::Vector3d(0.01, -0.02, 0.01);
+  }
+  f.weights << 20, 20, 50, 1, 1, 1, 1, 1, 1, 200, 200, 200, 200;
+  return f;
 }
 
 }  // namespace tvmpc::mpc::testing

@@ -4,13 +4,33 @@
 // the terrain), and a closed-loop runner (MPC re-run every step, its first forces held over the
 // step). Not product code: the real gait scheduler is common/gait.
 #include <functional>
+#include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "common/mpc/heuristics.hpp"
 #include "common/mpc/srbm.hpp"
 #include "common/mpc/tv_mpc.hpp"
 
 namespace tvmpc::mpc::testing {
+
+// Base of test suites that run every test with both QP solvers (they solve the same QP to the same
+// optimum): TEST_P(Suite, …) with class Suite : public BothSolvers {} and
+// INSTANTIATE_TEST_SUITE_P(Solvers, Suite, kBothSolvers, SolverName).
+class BothSolvers : public ::testing::TestWithParam<QpSolverKind> {
+ protected:
+  TvMpcConfig Config() const {
+    TvMpcConfig config;
+    config.qp_solver = GetParam();
+    return config;
+  }
+};
+inline const auto kBothSolvers =
+    ::testing::Values(QpSolverKind::kDenseActiveSet, QpSolverKind::kRiccatiIpm);
+inline std::string SolverName(const ::testing::TestParamInfo<QpSolverKind>& solver) {
+  return ToString(solver.param);
+}
 
 // Hip positions in the body frame (FR, FL, HR, HL) with the footstep's lateral offset: (±0.19,
 // ±0.114, 0).
@@ -87,6 +107,20 @@ ClosedLoopLog RunClosedLoop(Planner* planner, const SrbmParams& params, int hori
 // Level-ground trot at a commanded velocity and yaw rate from a standing start, stepped by hand
 // (for tests that time or instrument single Updates): Prepare() fills the planner input for the
 // current state, Advance() applies the first planned forces over one MPC step.
+// A TV-MPC QP's data with every feature the QP has: steps with all-swing, partial and full
+// stance (one flight step), planes tilted up to ~17° with μ in [0.1, 0.7], a spinning body off the
+// reference. Seeded, so each (horizon, seed) is one fixed problem.
+struct RandomQpFixture {
+  SrbmParams params;
+  HorizonSchedule schedule;
+  State x0;
+  std::array<State, kMaxHorizon + 1> x_lin;
+  std::array<State, kMaxHorizon + 1> x_ref;
+  State weights;
+  double force_weight = 1e-4;
+};
+RandomQpFixture MakeRandomQpFixture(int horizon, unsigned seed);
+
 class TrotDriver {
  public:
   TrotDriver(const SrbmParams& params, int horizon, double dt_s,

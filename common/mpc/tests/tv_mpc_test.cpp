@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "common/mpc/tests/test_support.hpp"
@@ -17,8 +19,11 @@ State Normalized(State x, const Eigen::Vector4d& hemisphere) {
   return x;
 }
 
-TEST(TvMpc, LinearizesAroundThePreviousPredictionShiftedByOneStepWithAHeuristicTail) {
-  TvMpcConfig config;
+// Every test runs with both QP solvers.
+class TvMpcBothSolvers : public testing::BothSolvers {};
+
+TEST_P(TvMpcBothSolvers, LinearizesAroundThePreviousPredictionShiftedByOneStepWithAHeuristicTail) {
+  TvMpcConfig config = Config();
   TvMpc mpc(config);
   const int N = config.horizon;
   testing::TrotDriver driver(config.body, N, config.dt_s, Eigen::Vector3d(0.4, 0, 0), 1.0);
@@ -53,8 +58,8 @@ TEST(TvMpc, LinearizesAroundThePreviousPredictionShiftedByOneStepWithAHeuristicT
   EXPECT_LT((mpc.linearization()[3] - input.heuristic[3]).norm(), 1e-12);
 }
 
-TEST(TvMpc, ReferenceBlendOneTracksTheHeuristic) {
-  TvMpcConfig config;
+TEST_P(TvMpcBothSolvers, ReferenceBlendOneTracksTheHeuristic) {
+  TvMpcConfig config = Config();
   config.reference_blend = 1.0;
   TvMpc mpc(config);
   testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d(0.4, 0, 0),
@@ -77,8 +82,8 @@ TEST(TvMpc, ReferenceBlendOneTracksTheHeuristic) {
 // no force: the QP is built about the measured CoM, so the cost on L2 does not grow with the distance
 // from the world origin (it did: the trunk rose steadily in a forward trot in Simbody). Two iterations,
 // so that the shifted previous prediction is covered too.
-TEST(TvMpc, PlanIsInvariantUnderTranslatingTheWholeProblem) {
-  TvMpcConfig config;
+TEST_P(TvMpcBothSolvers, PlanIsInvariantUnderTranslatingTheWholeProblem) {
+  TvMpcConfig config = Config();
   const double m = config.body.mass_kg;
   const Eigen::Vector3d offset(3.0, -2.0, 0.5);
   TvMpc here(config), there(config);
@@ -109,7 +114,7 @@ TEST(TvMpc, PlanIsInvariantUnderTranslatingTheWholeProblem) {
   }
 }
 
-TEST(TvMpc, ShiftOriginRoundTripsAndMovesTheMomentumReferencePoint) {
+TEST_P(TvMpcBothSolvers, ShiftOriginRoundTripsAndMovesTheMomentumReferencePoint) {
   State x;
   x << 1.0, 2.0, 0.3, 0.5, -0.2, 0.1, 0.4, -0.7, 2.0, 1, 0, 0, 0;
   const Eigen::Vector3d o(0.5, -1.0, 0.2);
@@ -121,8 +126,8 @@ TEST(TvMpc, ShiftOriginRoundTripsAndMovesTheMomentumReferencePoint) {
   EXPECT_LT((ShiftOrigin(y, -o, 9.0) - x).norm(), 1e-14);
 }
 
-TEST(TvMpc, RejectsInvalidInputWithoutThrowing) {
-  TvMpcConfig config;
+TEST_P(TvMpcBothSolvers, RejectsInvalidInputWithoutThrowing) {
+  TvMpcConfig config = Config();
   TvMpc mpc(config);
   testing::TrotDriver driver(config.body, config.horizon, config.dt_s, Eigen::Vector3d::Zero(), 0);
   PlannerInput good;
@@ -147,8 +152,8 @@ TEST(TvMpc, RejectsInvalidInputWithoutThrowing) {
   EXPECT_GT(output.forces[0].norm(), 50.0);  // carries the weight
 }
 
-TEST(TvMpc, ConstructorRejectsBadConfig) {
-  TvMpcConfig config;
+TEST_P(TvMpcBothSolvers, ConstructorRejectsBadConfig) {
+  TvMpcConfig config = Config();
   config.horizon = 1;
   EXPECT_THROW(TvMpc{config}, std::invalid_argument);
   config = TvMpcConfig();
@@ -158,6 +163,8 @@ TEST(TvMpc, ConstructorRejectsBadConfig) {
   config.weights.quaternion(2) = -1;
   EXPECT_THROW(TvMpc{config}, std::invalid_argument);
 }
+
+INSTANTIATE_TEST_SUITE_P(Solvers, TvMpcBothSolvers, testing::kBothSolvers, testing::SolverName);
 
 }  // namespace
 }  // namespace tvmpc::mpc
