@@ -9,7 +9,7 @@ friction_mu: 0.4             # used where the terrain gives no μ
 fz_max_n: 90.0               # 120 pushed at the bound in the last step, where the front knees' torque-speed limit cut
                              # their force by half and the trunk left at +2 rad/s nose-down (docs/results.md)
 default_body_height_m: 0.29
-late_solve_ms: 200.0         # slower solves publish the shifted previous plan, flagged degraded; 200 (not 26): N = 32
+late_solve_ms: 26.0          # slower solves publish the shifted previous plan, flagged degraded (N = 32 solves in < 1 ms, docs/mpc.md)
                              # solves take up to 40 ms idle and 160 ms under load here, and in lockstep a degraded
                              # plan during the push-off changed the leap (flight pitch 0.34 rad, fall; docs/results.md)
 terrain_source: known        # known (Terrain_ topic) | estimated (BodyState_ plane estimate)

@@ -55,6 +55,7 @@ if(TVMPC_BUILD_TESTS)
     tvmpc_paper_test(e2e_paper_roll30 Roll30 300)
     tvmpc_paper_test(e2e_paper_fast_turn FastTurn 300)
     tvmpc_paper_test(e2e_paper_leap Leap 300)
+    tvmpc_paper_test(e2e_paper_leap_realtime LeapRealtime 300)
     # The slope family (tests/e2e/terrain_family.py): the 25 deg slope with its fall line along each world axis, and
     # 30 deg at mu 0.8 along +x and the diagonal (the diagonal 25 deg one is e2e_paper_slope25).
     tvmpc_paper_test(e2e_paper_slope25_plus_x Slope25PlusX 300)

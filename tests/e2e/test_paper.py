@@ -17,6 +17,7 @@ import yaml
 import terrain_family
 from e2e_support import REPO, SCENARIOS, harness, print_figures, run_scenario
 from test_configs import differences, load
+from tvmpc_launch import variants  # noqa: E402
 
 
 class PaperCase(unittest.TestCase):
@@ -205,7 +206,11 @@ class Leap(unittest.TestCase):
     0.15-0.25 m and 15-20 deg), then balance on it aligned with the plane (configs/scenarios/paper_leap.yaml). Judged
     on the simulator's ground truth (recorded): over the last 0.5 s the trunk is within 0.1 m (horizontally) of the
     leap target, its roll/pitch within 0.05 rad of the plane's, it stands still, and all four feet rest on the
-    platform's top face; no fall, no safety event."""
+    platform's top face; no fall, no safety event. In lockstep."""
+    lockstep = True
+
+    def composition(self, out_dir):
+        return "paper_leap"
 
     def test_leap_onto_the_tilted_platform(self):
         with open(os.path.join(SCENARIOS, "paper_leap.yaml"), encoding="utf-8") as f:
@@ -216,9 +221,10 @@ class Leap(unittest.TestCase):
             box = next(b for b in yaml.safe_load(f)["surfaces"] if b["name"] == "platform")
         out_dir = tempfile.mkdtemp(prefix="tvmpc-e2e-paper_leap-")
         summary_path, record_path = os.path.join(out_dir, "summary.json"), os.path.join(out_dir, "run.jsonl")
-        args = ["--lockstep", "--scenario", os.path.join(SCENARIOS, "paper_leap.yaml"), "--summary", summary_path,
-                "--record", record_path, "--timeout", "280"]
-        with harness.Composition("paper_leap", test_id=self.id(), args=args, echo=False) as run:
+        args = (["--lockstep"] if self.lockstep else []) + [
+            "--scenario", os.path.join(SCENARIOS, "paper_leap.yaml"), "--summary", summary_path,
+            "--record", record_path, "--timeout", "280"]
+        with harness.Composition(self.composition(out_dir), test_id=self.id(), args=args, echo=False) as run:
             code = run.wait(300)
         self.assertTrue(os.path.exists(summary_path), f"no summary (launcher exit code {code})")
         with open(summary_path, encoding="utf-8") as f:
@@ -267,6 +273,17 @@ class Leap(unittest.TestCase):
                 self.assertLess(abs(offset), half_length, f"leg {leg} is {offset:.3f} m from the top face's centre")
                 self.assertEqual(g["contact"][leg], 1, f"leg {leg} not in contact")
 
+
+
+class LeapRealtime(Leap):
+    """The same leap with the simulator in real time (nothing waits for the controllers) and the planner on its
+    ordinary 26 ms late-solve budget: its 32-step horizon is solved by the stage-wise Riccati interior point in
+    well under a millisecond (docs/mpc.md), where the condensed solver needed a lockstep-only 200 ms budget. Run
+    with the real-time settings of tvmpc_launch.variants.RT_SCHED, as TrotRealtime; same judgement as Leap."""
+    lockstep = False
+
+    def composition(self, out_dir):
+        return variants.write_variant("paper_leap", REPO, out_dir, realtime=variants.RT_SCHED)
 
 class PaperConfigs(unittest.TestCase):
     """The configs the paper compositions use instead of the services' own differ from them in exactly the
