@@ -232,25 +232,29 @@ void RiccatiIpm::ForwardInputs(Stage* st, const BdReduced& Bd, const State& dx_p
   st->dx.noalias() += B * du;
 }
 
+void RiccatiIpm::AdjointCongruence(const Stage& st, Matrix13* out) {
+  // P·Ad = P + P·(Ad − I) column by column over the nonzeros of Ad − I, and Adᵀ P Ad = (P Ad)ᵀ Ad
+  // (P symmetric) the same way.
+  const auto nnz = static_cast<size_t>(st.a_nnz);
+  Matrix13 PA = st.P;
+  for (size_t e = 0; e < nnz; ++e) PA.col(st.a_col[e]) += st.a_val[e] * st.P.col(st.a_row[e]);
+  const Matrix13 PAt = PA.transpose();
+  *out = PAt;
+  for (size_t e = 0; e < nnz; ++e) out->col(st.a_col[e]) += st.a_val[e] * PAt.col(st.a_row[e]);
+}
+
 bool RiccatiIpm::Factor(const StageQp& qp) {
   const HorizonModel& model = *qp.model;
   const double two_k = 2.0 * qp.force_weight;
   const State q_diag = 2.0 * qp.weights;
   stages_[static_cast<size_t>(N_ - 1)].P = q_diag.asDiagonal();
-  Matrix13 PA;
-  Matrix13 PAt;
   for (int k = N_ - 1; k >= 0; --k) {
     Stage& st = stages_[static_cast<size_t>(k)];
-    const auto nnz = static_cast<size_t>(st.a_nnz);
     // P_k = Q + Adᵀ P Ad − Ktᵀ Kt. P·Ad = P + P·(Ad − I) column by column over the nonzeros, and
     // Adᵀ P Ad = (P Ad)ᵀ Ad (P symmetric) the same way.
     Matrix13* P_prev = k >= 1 ? &stages_[static_cast<size_t>(k - 1)].P : nullptr;
     if (P_prev != nullptr) {
-      PA = st.P;
-      for (size_t e = 0; e < nnz; ++e) PA.col(st.a_col[e]) += st.a_val[e] * st.P.col(st.a_row[e]);
-      PAt = PA.transpose();
-      *P_prev = PAt;
-      for (size_t e = 0; e < nnz; ++e) P_prev->col(st.a_col[e]) += st.a_val[e] * PAt.col(st.a_row[e]);
+      AdjointCongruence(st, P_prev);
       P_prev->diagonal() += q_diag;
     }
     bool ok = true;
@@ -470,7 +474,6 @@ RiccatiIpm::PolishOutcome RiccatiIpm::PolishOnActiveSet(const StageQp& qp) {
   Stage& last = stages_[static_cast<size_t>(N_ - 1)];
   last.P = q_diag.asDiagonal();
   last.p = -q_diag.cwiseProduct(qp.x_ref[N_]);
-  Matrix13 PA;
   for (int k = N_ - 1; k >= 0; --k) {
     Stage& st = stages_[static_cast<size_t>(k)];
     const Matrix13& A = model.discrete[k].Ad;
@@ -485,8 +488,10 @@ RiccatiIpm::PolishOutcome RiccatiIpm::PolishOnActiveSet(const StageQp& qp) {
       const Eigen::LLT<InputMat> llt(Re);
       if (llt.info() != Eigen::Success) return PolishOutcome::kFailed;
       st.L = llt.matrixL();
-      st.Kt.resize(st.nv, kStateSize);
-      st.Kt.noalias() = PB.transpose().lazyProduct(A);
+      st.Kt = PB.transpose();  // (P B_v)ᵀ Ad = (P B_v)ᵀ + (P B_v)ᵀ (Ad − I)
+      for (size_t e = 0; e < static_cast<size_t>(st.a_nnz); ++e) {
+        st.Kt.col(st.a_col[e]) += st.a_val[e] * PB.row(st.a_row[e]).transpose();
+      }
       llt.matrixL().solveInPlace(st.Kt);
       st.kt = st.ur;
       st.kt.noalias() += st.Bv.transpose() * st.w;
@@ -494,8 +499,7 @@ RiccatiIpm::PolishOutcome RiccatiIpm::PolishOnActiveSet(const StageQp& qp) {
     }
     if (k >= 1) {
       Stage& prev = stages_[static_cast<size_t>(k - 1)];
-      PA.noalias() = st.P.lazyProduct(A);
-      prev.P.noalias() = A.transpose().lazyProduct(PA);
+      AdjointCongruence(st, &prev.P);
       prev.P.diagonal() += q_diag;
       prev.p = -q_diag.cwiseProduct(qp.x_ref[k]);
       prev.p.noalias() += A.transpose() * st.w;

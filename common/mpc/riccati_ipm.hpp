@@ -122,6 +122,7 @@ class RiccatiIpm {
   bool Setup(const StageQp& qp, const Eigen::VectorXd* initial_forces);
   void ComputeResiduals(const StageQp& qp);
   bool Factor(const StageQp& qp);
+  static void AdjointCongruence(const Stage& st, Matrix13* out);  // Adᵀ P_{k+1} Ad over Ad's nonzeros
   enum class PolishOutcome { kAccepted, kRetry, kFailed };
   static constexpr int kPolishRounds = 4;       // active-set corrections per polish
   static constexpr int kPolishMaxChanges = 8;   // more changed rows (or 2 % of all) end a polish
