@@ -21,7 +21,7 @@ bool TransitionAllowed(ControlMode from, ControlMode to) {
     case M::kStandUp: return to == M::kBalance || to == M::kLieDown;
     case M::kBalance: return to == M::kLocomotion || to == M::kLeap || to == M::kLieDown || to == M::kRecoveryStand;
     case M::kLocomotion: return to == M::kBalance || to == M::kLeap || to == M::kRecoveryStand;
-    case M::kLeap: return to == M::kBalance || to == M::kRecoveryStand;
+    case M::kLeap: return to == M::kBalance || to == M::kLocomotion || to == M::kRecoveryStand;
     case M::kRecoveryStand: return to == M::kBalance || to == M::kLieDown;
     case M::kDamping: return false;                       // only passive (above)
     case M::kLieDown: return to == M::kStandUp;

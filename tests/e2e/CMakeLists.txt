@@ -74,5 +74,9 @@ if(TVMPC_BUILD_TESTS)
     # Issue 16's push target (16 N s sideways mid-trot): the robot falls.
     tvmpc_e2e_test(e2e_trot_push_side_16ns TrotPushSide16Ns 240)
     set_tests_properties(e2e_trot_push_side_16ns PROPERTIES LABELS "integration;known_failing")
+    # Issue 21's leap-then-trot: lands about 10 cm short of the target and drifts 3-5 cm down the slope while
+    # trotting across, so a hind stance foot ends past the platform's lower edge.
+    tvmpc_paper_test(e2e_paper_leap_then_trot LeapThenTrot 300)
+    set_tests_properties(e2e_paper_leap_then_trot PROPERTIES LABELS "integration;known_failing")
   endif()
 endif()

@@ -201,6 +201,73 @@ class FastTurn(unittest.TestCase):
         self.assertEqual(s["launcher_exit_code"], 0)
 
 
+def run_leap_scenario(test, composition, scenario_name, lockstep):
+    """Runs `scenario_name` (configs/scenarios) on `composition` with a recording; asserts it completed without a
+    fall or a safety event and returns (scenario, summary, ground-truth samples, platform geometry)."""
+    with open(os.path.join(SCENARIOS, scenario_name + ".yaml"), encoding="utf-8") as f:
+        scenario = yaml.safe_load(f)
+    out_dir = tempfile.mkdtemp(prefix=f"tvmpc-e2e-{scenario_name}-")
+    summary_path, record_path = os.path.join(out_dir, "summary.json"), os.path.join(out_dir, "run.jsonl")
+    args = (["--lockstep"] if lockstep else []) + [
+        "--scenario", os.path.join(SCENARIOS, scenario_name + ".yaml"), "--summary", summary_path,
+        "--record", record_path, "--timeout", "280"]
+    with harness.Composition(composition, test_id=test.id(), args=args, echo=False) as run:
+        code = run.wait(300)
+    test.assertTrue(os.path.exists(summary_path), f"no summary (launcher exit code {code})")
+    with open(summary_path, encoding="utf-8") as f:
+        s = json.load(f)
+    s["launcher_exit_code"] = code
+    print_figures(test, s)
+    test.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
+    test.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
+    test.assertEqual(s["safety_events"], 0)
+    test.assertEqual(code, 0)
+    truth = []
+    with open(record_path, encoding="utf-8") as f:
+        for line in f:
+            if '"sim/ground_truth"' in line:
+                sample = json.loads(line)
+                if sample.get("topic") == "sim/ground_truth":
+                    truth.append(sample["data"])
+    test.assertGreater(len(truth), 1000)
+    return scenario, s, truth, PlatformTop(scenario)
+
+
+class PlatformTop:
+    """The leap platform's top face (configs/terrain/leap_platform.yaml) and the scenario's plane for it."""
+
+    def __init__(self, scenario):
+        plane = scenario["terrain"]["planes"][1]
+        with open(os.path.join(REPO, "configs", "terrain", "leap_platform.yaml"), encoding="utf-8") as f:
+            box = next(b for b in yaml.safe_load(f)["surfaces"] if b["name"] == "platform")
+        n = [float(v) for v in plane["normal"]]
+        norm = math.sqrt(sum(v * v for v in n))
+        self.normal = [v / norm for v in n]
+        # The top face: centre, its half-length along the slope (the box's x size) and half-width (y) with 2 cm
+        # to spare.
+        self.centre = [float(box["center_m"][i]) + 0.5 * float(box["size_m"][2]) * self.normal[i] for i in range(3)]
+        self.half_length = 0.5 * float(box["size_m"][0]) - 0.02
+        self.half_width = 0.5 * float(box["size_m"][1]) - 0.02
+        self.along = [self.normal[2], 0.0, -self.normal[0]]  # the slope direction (the platform is tilted about y)
+        # A plane rising towards +x: the aligned trunk pitches nose-up (< 0).
+        self.pitch = -math.atan2(-self.normal[0], self.normal[2])
+
+    def check_foot(self, test, leg, foot):
+        """A stance foot on the top face: within 4 cm of its plane and inside its extents."""
+        d = [foot[i] - self.centre[i] for i in range(3)]
+        height = sum(self.normal[i] * d[i] for i in range(3))
+        test.assertLess(abs(height), 0.04, f"leg {leg} is {height:.3f} m off the platform's top face")
+        offset = sum(self.along[i] * d[i] for i in range(3))
+        test.assertLess(abs(offset), self.half_length, f"leg {leg} is {offset:.3f} m from the top face's centre")
+        test.assertLess(abs(d[1]), self.half_width, f"leg {leg} is {d[1]:.3f} m from the platform's centre line")
+
+
+def roll_pitch(quaternion):
+    w, x, y, z = quaternion
+    return (math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)),
+            math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x)))))
+
+
 class Leap(unittest.TestCase):
     """Leap from the floor onto the platform 0.15 m higher tilted 15 deg (paper motion 3; the issue's range is
     0.15-0.25 m and 15-20 deg), then balance on it aligned with the plane (configs/scenarios/paper_leap.yaml). Judged
@@ -213,66 +280,53 @@ class Leap(unittest.TestCase):
         return "paper_leap"
 
     def test_leap_onto_the_tilted_platform(self):
-        with open(os.path.join(SCENARIOS, "paper_leap.yaml"), encoding="utf-8") as f:
-            scenario = yaml.safe_load(f)
+        out_dir = tempfile.mkdtemp(prefix="tvmpc-e2e-paper_leap-variant-")
+        scenario, _, truth, top = run_leap_scenario(self, self.composition(out_dir), "paper_leap", self.lockstep)
         leap = next(p["leap"] for p in scenario["phases"] if p.get("mode") == "leap")
-        plane = scenario["terrain"]["planes"][1]
-        with open(os.path.join(REPO, "configs", "terrain", "leap_platform.yaml"), encoding="utf-8") as f:
-            box = next(b for b in yaml.safe_load(f)["surfaces"] if b["name"] == "platform")
-        out_dir = tempfile.mkdtemp(prefix="tvmpc-e2e-paper_leap-")
-        summary_path, record_path = os.path.join(out_dir, "summary.json"), os.path.join(out_dir, "run.jsonl")
-        args = (["--lockstep"] if self.lockstep else []) + [
-            "--scenario", os.path.join(SCENARIOS, "paper_leap.yaml"), "--summary", summary_path,
-            "--record", record_path, "--timeout", "280"]
-        with harness.Composition(self.composition(out_dir), test_id=self.id(), args=args, echo=False) as run:
-            code = run.wait(300)
-        self.assertTrue(os.path.exists(summary_path), f"no summary (launcher exit code {code})")
-        with open(summary_path, encoding="utf-8") as f:
-            s = json.load(f)
-        s["launcher_exit_code"] = code
-        print_figures(self, s)
-        self.assertTrue(s["completed"], f"scenario did not complete: {s['end_reason']}")
-        self.assertEqual(s["falls"], 0, f"fell at {s['first_fall_time_s']:.2f} s")
-        self.assertEqual(s["safety_events"], 0)
-        self.assertEqual(code, 0)
-
-        truth = []
-        with open(record_path, encoding="utf-8") as f:
-            for line in f:
-                if '"sim/ground_truth"' in line:
-                    sample = json.loads(line)
-                    if sample.get("topic") == "sim/ground_truth":
-                        truth.append(sample["data"])
-        self.assertGreater(len(truth), 1000)
-        last = truth[-250:]  # the last 0.5 s (2 ms ticks)
-        n = [float(v) for v in plane["normal"]]
-        norm = math.sqrt(sum(v * v for v in n))
-        n = [v / norm for v in n]
-        # The top face: centre, and its half-length along the slope (the box's x size) with 2 cm to spare.
-        top = [float(box["center_m"][i]) + 0.5 * float(box["size_m"][2]) * n[i] for i in range(3)]
-        half_length = 0.5 * float(box["size_m"][0]) - 0.02
-        along = [n[2], 0.0, -n[0]]  # the slope direction (the platform is tilted about y)
         target = [float(v) for v in leap["position_m"]]
-        plane_pitch = -math.atan2(-n[0], n[2])  # a plane rising towards +x: the aligned trunk pitches nose-up (< 0)
-        for g in last:
+        for g in truth[-250:]:  # the last 0.5 s (2 ms ticks)
             p = g["position"]
             self.assertLess(math.hypot(p[0] - target[0], p[1] - target[1]), 0.1,
                             f"trunk at {p[0]:.3f}, {p[1]:.3f} m, target {target[0]:.3f}, {target[1]:.3f} m")
-            w, x, y, z = g["quaternion"]
-            roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-            pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+            roll, pitch = roll_pitch(g["quaternion"])
             self.assertLess(abs(roll), 0.05)
-            self.assertLess(abs(pitch - plane_pitch), 0.05, f"pitch {pitch:.3f} rad, plane {plane_pitch:.3f} rad")
+            self.assertLess(abs(pitch - top.pitch), 0.05, f"pitch {pitch:.3f} rad, plane {top.pitch:.3f} rad")
             self.assertLess(math.sqrt(sum(v * v for v in g["velocity_world"])), 0.1, "not standing still")
-            feet = g["foot_position_world"]
             for leg in range(4):
-                foot = feet[3 * leg:3 * leg + 3]
-                height = sum(n[i] * (foot[i] - top[i]) for i in range(3))
-                self.assertLess(abs(height), 0.04, f"leg {leg} is {height:.3f} m off the platform's top face")
-                offset = sum(along[i] * (foot[i] - top[i]) for i in range(3))
-                self.assertLess(abs(offset), half_length, f"leg {leg} is {offset:.3f} m from the top face's centre")
+                top.check_foot(self, leg, g["foot_position_world"][3 * leg:3 * leg + 3])
                 self.assertEqual(g["contact"][leg], 1, f"leg {leg} not in contact")
 
+
+class LeapThenTrot(unittest.TestCase):
+    """Leap onto the platform as in Leap and trot on from the landing without a stop
+    (configs/scenarios/paper_leap_trot.yaml: the leap phase ends with the planner's landing stance and the next
+    phase is a 0.2 m/s trot across the platform, then a trot in place). Judged on the ground truth: no fall or
+    safety event; the trunk moved across the platform within 20 % of the commanded distance (the integral of the
+    commanded speed over the trot and its ramp-down) and stayed on the platform; over the last 0.5 s its roll and
+    its pitch relative to the plane within 0.05 rad, speed below 0.2 m/s (trotting in place), every stance foot on
+    the platform's top face."""
+
+    def test_leap_then_trot_across_the_platform(self):
+        scenario, _, truth, top = run_leap_scenario(self, "paper_leap", "paper_leap_trot", True)
+        phases = {p["name"]: p for p in scenario["phases"]}
+        trot, stop = phases["trot_across_platform"], phases["stop"]
+        speed = float(trot["velocity_body_m_s"][1])
+        commanded = speed * (float(trot["duration_s"]) - 0.5 * float(trot["ramp_s"])) + 0.5 * speed * float(stop["ramp_s"])
+        landed = next(i for i, g in enumerate(truth) if g["position"][0] > 0.3)  # the trunk is over the platform
+        y_landing = truth[landed]["position"][1]
+        final = truth[-1]["position"]
+        moved = final[1] - y_landing
+        print(f"  moved {moved:.3f} m across the platform (commanded {commanded:.3f} m), final trunk at "
+              f"{final[0]:.3f}, {final[1]:.3f}, {final[2]:.3f} m")
+        self.assertLess(abs(moved - commanded) / commanded, 0.2)
+        for g in truth[-250:]:
+            roll, pitch = roll_pitch(g["quaternion"])
+            self.assertLess(abs(roll), 0.05)
+            self.assertLess(abs(pitch - top.pitch), 0.05, f"pitch {pitch:.3f} rad, plane {top.pitch:.3f} rad")
+            self.assertLess(math.sqrt(sum(v * v for v in g["velocity_world"])), 0.2)
+            for leg in range(4):
+                if g["contact"][leg]:
+                    top.check_foot(self, leg, g["foot_position_world"][3 * leg:3 * leg + 3])
 
 
 class LeapRealtime(Leap):

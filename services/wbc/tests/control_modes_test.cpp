@@ -19,7 +19,7 @@ TEST(ControlModes, TableHasExactlyTheDocumentedEdges) {
       {M::kStandUp, M::kLieDown},        {M::kBalance, M::kLocomotion},    {M::kBalance, M::kLeap},
       {M::kBalance, M::kLieDown},        {M::kBalance, M::kRecoveryStand}, {M::kLocomotion, M::kBalance},
       {M::kLocomotion, M::kLeap},        {M::kLocomotion, M::kRecoveryStand}, {M::kLeap, M::kBalance},
-      {M::kLeap, M::kRecoveryStand},     {M::kRecoveryStand, M::kBalance}, {M::kRecoveryStand, M::kLieDown},
+      {M::kLeap, M::kLocomotion},      {M::kLeap, M::kRecoveryStand},     {M::kRecoveryStand, M::kBalance}, {M::kRecoveryStand, M::kLieDown},
       {M::kLieDown, M::kStandUp}};
   int count = 0;
   for (int a = 0; a < kNumModes; ++a) {
@@ -30,7 +30,7 @@ TEST(ControlModes, TableHasExactlyTheDocumentedEdges) {
       count += TransitionAllowed(from, to);
     }
   }
-  EXPECT_EQ(count, 16 + 7 + 7 - 0);  // table edges + 7 sources each for passive and damping
+  EXPECT_EQ(count, 17 + 7 + 7 - 0);  // table edges + 7 sources each for passive and damping
 }
 
 TEST(ControlModes, CoreRefusesInvalidRequestsAndReportsWhy) {
