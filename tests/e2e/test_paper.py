@@ -9,6 +9,7 @@ test_paper.py Slope25, Slope20, Slope20Estimated, VValley35, Roll30, FastTurn, L
 import json
 import math
 import os
+import subprocess
 import tempfile
 import unittest
 
@@ -230,6 +231,15 @@ def run_leap_scenario(test, composition, scenario_name, lockstep):
                 if sample.get("topic") == "sim/ground_truth":
                     truth.append(sample["data"])
     test.assertGreater(len(truth), 1000)
+    # The paper's Figure 5 from the recording: executed trunk path against the MPC's predictions at the trigger
+    # and at lift-off (deploy/plot).
+    plots = os.path.join(out_dir, "plots")
+    plot = subprocess.run([os.path.join(REPO, "deploy", "plot"), record_path, "--out", plots],
+                          capture_output=True, text=True, timeout=120, check=False)
+    test.assertEqual(plot.returncode, 0, plot.stderr[-2000:])
+    figure = os.path.join(plots, "leap_prediction.png")
+    test.assertTrue(os.path.exists(figure), "deploy/plot wrote no leap_prediction.png")
+    print(f"  predicted vs executed CoM (Figure 5): {figure}")
     return scenario, s, truth, PlatformTop(scenario)
 
 
