@@ -13,8 +13,7 @@ constexpr double kNominalNormalShare = 0.3;
 
 }  // namespace
 
-RiccatiIpm::RiccatiIpm(int max_horizon, const RiccatiIpmSettings& settings)
-    : settings_(settings) {
+RiccatiIpm::RiccatiIpm(int max_horizon, const RiccatiIpmSettings& settings) : settings_(settings) {
   if (max_horizon < 1 || max_horizon > kMaxHorizon) {
     throw std::invalid_argument("RiccatiIpm: max_horizon must be in [1, " +
                                 std::to_string(kMaxHorizon) + "], got " +
@@ -77,7 +76,8 @@ bool RiccatiIpm::Setup(const StageQp& qp, const Eigen::VectorXd* initial_forces)
       d.setZero();
       d(math::kFrictionFaces) = fz_max;
       // Start strictly inside: the guess if it is, else a normal force along the plane normal.
-      Eigen::Vector3d force = schedule.plane_rotation[k][leg].col(2) * (kNominalNormalShare * fz_max);
+      Eigen::Vector3d force =
+          schedule.plane_rotation[k][leg].col(2) * (kNominalNormalShare * fz_max);
       if (warm) {
         const Eigen::Vector3d guess = initial_forces->segment<3>(var);
         const double margin = 1e-3 * fz_max;
@@ -125,7 +125,8 @@ bool RiccatiIpm::Setup(const StageQp& qp, const Eigen::VectorXd* initial_forces)
     Stage& st = stages_[static_cast<size_t>(k)];
     st.pi = two_l.cwiseProduct(st.x - qp.x_ref[k + 1]);
     if (k + 1 < N_) {
-      st.pi.noalias() += model.discrete[k + 1].Ad.transpose() * stages_[static_cast<size_t>(k + 1)].pi;
+      st.pi.noalias() +=
+          model.discrete[k + 1].Ad.transpose() * stages_[static_cast<size_t>(k + 1)].pi;
     }
   }
   return qp.x0.allFinite();
@@ -147,7 +148,8 @@ void RiccatiIpm::ComputeResiduals(const StageQp& qp) {
     st.rpi += dm.cd - st.x;
     st.rx = two_l.cwiseProduct(st.x - qp.x_ref[k + 1]) - st.pi;
     if (k + 1 < N_) {
-      st.rx.noalias() += model.discrete[k + 1].Ad.transpose() * stages_[static_cast<size_t>(k + 1)].pi;
+      st.rx.noalias() +=
+          model.discrete[k + 1].Ad.transpose() * stages_[static_cast<size_t>(k + 1)].pi;
     }
     if (st.nu > 0) {
       st.ru = two_k * st.u;
@@ -260,11 +262,20 @@ bool RiccatiIpm::Factor(const StageQp& qp) {
     bool ok = true;
     const BdReduced& B = model.bd[k];
     switch (st.feet) {
-      case 0: break;
-      case 1: ok = FactorInputs<3>(&st, B, two_k, P_prev); break;
-      case 2: ok = FactorInputs<6>(&st, B, two_k, P_prev); break;
-      case 3: ok = FactorInputs<9>(&st, B, two_k, P_prev); break;
-      default: ok = FactorInputs<12>(&st, B, two_k, P_prev); break;
+      case 0:
+        break;
+      case 1:
+        ok = FactorInputs<3>(&st, B, two_k, P_prev);
+        break;
+      case 2:
+        ok = FactorInputs<6>(&st, B, two_k, P_prev);
+        break;
+      case 3:
+        ok = FactorInputs<9>(&st, B, two_k, P_prev);
+        break;
+      default:
+        ok = FactorInputs<12>(&st, B, two_k, P_prev);
+        break;
     }
     if (!ok) return false;
     if (P_prev != nullptr) *P_prev = 0.5 * (*P_prev + P_prev->transpose()).eval();
@@ -293,11 +304,20 @@ void RiccatiIpm::SolveDirection(const StageQp& qp) {
     st.w.noalias() = st.P * st.rpi;
     st.w += st.p;
     switch (st.feet) {
-      case 0: break;
-      case 1: BackwardInputs<3>(&st, model.bd[k]); break;
-      case 2: BackwardInputs<6>(&st, model.bd[k]); break;
-      case 3: BackwardInputs<9>(&st, model.bd[k]); break;
-      default: BackwardInputs<12>(&st, model.bd[k]); break;
+      case 0:
+        break;
+      case 1:
+        BackwardInputs<3>(&st, model.bd[k]);
+        break;
+      case 2:
+        BackwardInputs<6>(&st, model.bd[k]);
+        break;
+      case 3:
+        BackwardInputs<9>(&st, model.bd[k]);
+        break;
+      default:
+        BackwardInputs<12>(&st, model.bd[k]);
+        break;
     }
     if (k >= 1) {
       Stage& prev = stages_[static_cast<size_t>(k - 1)];
@@ -313,11 +333,20 @@ void RiccatiIpm::SolveDirection(const StageQp& qp) {
     st.dx.noalias() = model.discrete[k].Ad * dx_prev;
     st.dx += st.rpi;
     switch (st.feet) {
-      case 0: break;
-      case 1: ForwardInputs<3>(&st, model.bd[k], dx_prev); break;
-      case 2: ForwardInputs<6>(&st, model.bd[k], dx_prev); break;
-      case 3: ForwardInputs<9>(&st, model.bd[k], dx_prev); break;
-      default: ForwardInputs<12>(&st, model.bd[k], dx_prev); break;
+      case 0:
+        break;
+      case 1:
+        ForwardInputs<3>(&st, model.bd[k], dx_prev);
+        break;
+      case 2:
+        ForwardInputs<6>(&st, model.bd[k], dx_prev);
+        break;
+      case 3:
+        ForwardInputs<9>(&st, model.bd[k], dx_prev);
+        break;
+      default:
+        ForwardInputs<12>(&st, model.bd[k], dx_prev);
+        break;
     }
     if (st.nu > 0) {
       for (int f = 0; f < st.feet; ++f) {

@@ -29,7 +29,7 @@ struct StageQp {
   const HorizonSchedule* schedule = nullptr;  // contacts, plane rotations, μ, f_z,max
   const HorizonModel* model = nullptr;        // Ad_k, reduced Bd_k, cd_k (DiscretizeHorizon)
   State x0 = State::Zero();
-  const State* x_ref = nullptr;  // x*_1..x*_N at x_ref[1..N] (x_ref[0] unused)
+  const State* x_ref = nullptr;   // x*_1..x*_N at x_ref[1..N] (x_ref[0] unused)
   State weights = State::Ones();  // diagonal of L
   double force_weight = 1e-6;     // K
 };
@@ -77,6 +77,8 @@ class RiccatiIpm {
 
   // States x_0..x_N of the last solution (x_0 = the QP's x0).
   const State& state(int k) const;
+  // True when the last Solve ended with an accepted polish (an exact active-set optimum).
+  bool last_polished() const { return polished_; }
   int max_horizon() const { return static_cast<int>(stages_.size()); }
 
   // Friction rows per stance foot in the stage-wise form: the kFrictionFaces faces, the upper
@@ -103,7 +105,7 @@ class RiccatiIpm {
     std::array<int, kNumLegs> nz{};
     std::array<std::array<bool, kFootRows>, kNumLegs> active{};
     int nv = 0;
-    BdReduced Bv;  // Bd Z
+    BdReduced Bv;    // Bd Z
     InputVec v, ur;  // reduced input; r_v = 2K Zᵀ U_p
     State cp;        // cd + Bd U_p
     InputVec u, du, ru, rtu, kt;
@@ -122,11 +124,12 @@ class RiccatiIpm {
   bool Setup(const StageQp& qp, const Eigen::VectorXd* initial_forces);
   void ComputeResiduals(const StageQp& qp);
   bool Factor(const StageQp& qp);
-  static void AdjointCongruence(const Stage& st, Matrix13* out);  // Adᵀ P_{k+1} Ad over Ad's nonzeros
+  static void AdjointCongruence(const Stage& st,
+                                Matrix13* out);  // Adᵀ P_{k+1} Ad over Ad's nonzeros
   enum class PolishOutcome { kAccepted, kRetry, kFailed };
-  static constexpr int kPolishRounds = 4;       // active-set corrections per polish
-  static constexpr int kPolishMaxChanges = 8;   // more changed rows (or 2 % of all) end a polish
-  static constexpr int kPolishAttempts = 3;     // polishes per solve
+  static constexpr int kPolishRounds = 4;      // active-set corrections per polish
+  static constexpr int kPolishMaxChanges = 8;  // more changed rows (or 2 % of all) end a polish
+  static constexpr int kPolishAttempts = 3;    // polishes per solve
   bool Polish(const StageQp& qp);
   PolishOutcome PolishOnActiveSet(const StageQp& qp);
   // The input part of one stage's factorization and solves, at the stage's fixed size NU = 3 ×
@@ -148,12 +151,6 @@ class RiccatiIpm {
   int rows_ = 0;  // inequality rows in all
   double primal_ = 0, dual_ = 0, mu_ = 0;
   bool polished_ = false;
-
- public:
-  // True when the last Solve ended with an accepted polish (exact active-set optimum).
-  bool last_polished() const { return polished_; }
-
- private:
   State x0_;
 };
 

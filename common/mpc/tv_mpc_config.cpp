@@ -22,9 +22,12 @@ State MpcWeights::StateDiagonal() const {
 
 const char* ToString(QpSolverKind kind) {
   switch (kind) {
-    case QpSolverKind::kAuto: return "auto";
-    case QpSolverKind::kDenseActiveSet: return "dense_active_set";
-    case QpSolverKind::kRiccatiIpm: return "riccati_ipm";
+    case QpSolverKind::kAuto:
+      return "auto";
+    case QpSolverKind::kDenseActiveSet:
+      return "dense_active_set";
+    case QpSolverKind::kRiccatiIpm:
+      return "riccati_ipm";
   }
   return "invalid";
 }
@@ -117,10 +120,10 @@ TvMpcConfig LoadTvMpcConfig(const config::Node& node) {
   c.qp_max_iterations = node.GetOr<int>("qp_max_iterations", c.qp_max_iterations);
   node.Check(c.qp_max_iterations >= 1, "qp_max_iterations", "at least 1");
   if (node.Has("qp_solver")) {
-    c.qp_solver = node.GetEnum<QpSolverKind>(
-        "qp_solver", {{"auto", QpSolverKind::kAuto},
-                      {"dense_active_set", QpSolverKind::kDenseActiveSet},
-                      {"riccati_ipm", QpSolverKind::kRiccatiIpm}});
+    c.qp_solver = node.GetEnum<QpSolverKind>("qp_solver",
+                                             {{"auto", QpSolverKind::kAuto},
+                                              {"dense_active_set", QpSolverKind::kDenseActiveSet},
+                                              {"riccati_ipm", QpSolverKind::kRiccatiIpm}});
   }
   node.Finish();
   try {

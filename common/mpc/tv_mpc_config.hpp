@@ -50,7 +50,7 @@ struct TvMpcConfig {
   double reference_blend = 0.0;
   double friction_mu =
       0.4;  // default μ for schedules built from this config (the schedule carries μ per foot)
-  double fz_max_n = 120.0;  // default normal-force limit per foot [N]
+  double fz_max_n = 120.0;      // default normal-force limit per foot [N]
   int qp_max_iterations = 500;  // the dense active set's iteration limit
   QpSolverKind qp_solver = QpSolverKind::kAuto;
 };

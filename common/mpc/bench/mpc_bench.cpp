@@ -4,10 +4,10 @@
 //   0.026 s; the time-varying MPC (its default solver for that N) and, when it is built into
 //   tvmpc_mpc, the convex-MPC baseline. Human output adds the condensing share (QP build alone).
 //   --solvers: the TV-MPC's two QP solvers side by side on the same QPs of that trot, for N = 5,
-//   10, 20, 40, 80, 100, 160 (up to --max-horizon): condensed + dense active set and stage-wise Riccati
-//   interior point, each cold and warm (active set: the previous solve's active set; interior
-//   point: the previous solution shifted by one step), the build time each needs (condense vs
-//   discretize only), iterations, and the growth exponent of each column between N = 40 and 160.
+//   10, 20, 40, 80, 100, 160 (up to --max-horizon): condensed + dense active set and stage-wise
+//   Riccati interior point, each cold and warm (active set: the previous solve's active set;
+//   interior point: the previous solution shifted by one step), the build time each needs (condense
+//   vs discretize only), iterations, and the growth exponent of each column between N = 40 and 160.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -103,11 +103,11 @@ double Us(std::chrono::steady_clock::time_point t0, std::chrono::steady_clock::t
 struct SolverFigures {
   int horizon = 0;
   int updates = 0;
-  double condense_us = 0, discretize_us = 0;            // medians
-  double dense_cold_us = 0, dense_warm_us = 0;          // medians
-  double ipm_cold_us = 0, ipm_warm_us = 0;              // medians
-  double dense_cold_iter = 0, dense_warm_iter = 0;      // means
-  double ipm_cold_iter = 0, ipm_warm_iter = 0;          // means
+  double condense_us = 0, discretize_us = 0;        // medians
+  double dense_cold_us = 0, dense_warm_us = 0;      // medians
+  double ipm_cold_us = 0, ipm_warm_us = 0;          // medians
+  double dense_cold_iter = 0, dense_warm_iter = 0;  // means
+  double ipm_cold_iter = 0, ipm_warm_iter = 0;      // means
   double max_force_difference = 0;  // max over QPs of ‖u_ipm − u_dense‖∞ / max(1, ‖u_dense‖∞)
   int failures = 0;
 };
@@ -203,8 +203,9 @@ SolverFigures CompareSolvers(int N, int measured) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
         if (!schedule.in_contact[k][leg]) continue;
         const bool known = have_previous && k + 1 < N && previous_schedule.in_contact[k + 1][leg];
-        shifted.segment<3>(var) = known ? Eigen::Vector3d(previous_forces[k + 1].segment<3>(3 * leg))
-                                        : Eigen::Vector3d::Constant(NAN);
+        shifted.segment<3>(var) = known
+                                      ? Eigen::Vector3d(previous_forces[k + 1].segment<3>(3 * leg))
+                                      : Eigen::Vector3d::Constant(NAN);
         var += 3;
       }
     }
@@ -214,8 +215,8 @@ SolverFigures CompareSolvers(int N, int measured) {
     if (have_previous) ipm.Solve(sqp, &shifted, &ipm_warm);
     auto t5 = std::chrono::steady_clock::now();
     if (cold.status != qp::Status::kOptimal || ipm_cold.status != qp::Status::kOptimal ||
-        (have_previous && (warm.status != qp::Status::kOptimal ||
-                           ipm_warm.status != qp::Status::kOptimal))) {
+        (have_previous &&
+         (warm.status != qp::Status::kOptimal || ipm_warm.status != qp::Status::kOptimal))) {
       ++f.failures;
     }
     if (record && have_previous) {
@@ -227,8 +228,8 @@ SolverFigures CompareSolvers(int N, int measured) {
       it_dw += warm.iterations;
       it_ic += ipm_cold.iterations;
       it_iw += ipm_warm.iterations;
-      const double diff = (ipm_cold.x - cold.x).cwiseAbs().maxCoeff() /
-                          std::max(1.0, cold.x.cwiseAbs().maxCoeff());
+      const double diff =
+          (ipm_cold.x - cold.x).cwiseAbs().maxCoeff() / std::max(1.0, cold.x.cwiseAbs().maxCoeff());
       f.max_force_difference = std::max(f.max_force_difference, diff);
     }
     // The previous solution in full 12-force layout.
@@ -271,15 +272,16 @@ int RunSolverComparison(bool csv, int max_horizon) {
     const SolverFigures f = CompareSolvers(N, measured);
     rows.push_back(f);
     if (csv) {
-      std::printf("%d,%d,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.2e,%d\n", N,
-                  f.updates, f.condense_us, f.dense_cold_us, f.dense_warm_us, f.dense_cold_iter,
-                  f.dense_warm_iter, f.discretize_us, f.ipm_cold_us, f.ipm_warm_us,
-                  f.ipm_cold_iter, f.ipm_warm_iter, f.max_force_difference, f.failures);
+      std::printf("%d,%d,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.2e,%d\n", N, f.updates,
+                  f.condense_us, f.dense_cold_us, f.dense_warm_us, f.dense_cold_iter,
+                  f.dense_warm_iter, f.discretize_us, f.ipm_cold_us, f.ipm_warm_us, f.ipm_cold_iter,
+                  f.ipm_warm_iter, f.max_force_difference, f.failures);
     } else {
-      std::printf("%4d %5d | %9.1f %10.1f %10.1f %7.1f %7.1f | %9.1f %9.1f %9.1f %6.1f %6.1f | %8.1e %4d\n",
-                  N, f.updates, f.condense_us, f.dense_cold_us, f.dense_warm_us, f.dense_cold_iter,
-                  f.dense_warm_iter, f.discretize_us, f.ipm_cold_us, f.ipm_warm_us,
-                  f.ipm_cold_iter, f.ipm_warm_iter, f.max_force_difference, f.failures);
+      std::printf(
+          "%4d %5d | %9.1f %10.1f %10.1f %7.1f %7.1f | %9.1f %9.1f %9.1f %6.1f %6.1f | %8.1e %4d\n",
+          N, f.updates, f.condense_us, f.dense_cold_us, f.dense_warm_us, f.dense_cold_iter,
+          f.dense_warm_iter, f.discretize_us, f.ipm_cold_us, f.ipm_warm_us, f.ipm_cold_iter,
+          f.ipm_warm_iter, f.max_force_difference, f.failures);
     }
     std::fflush(stdout);
   }

@@ -52,8 +52,8 @@ bool Pose(const SrbmParams& params, const HorizonSchedule& schedule, const State
 // The fixture's QP posed both ways (the fixture must outlive the result: the stage view points
 // into it).
 bool PoseFixture(const testing::RandomQpFixture& f, BothForms* out) {
-  return Pose(f.params, f.schedule, f.x0, f.x_lin.data(), f.x_ref.data(), f.weights,
-              f.force_weight, out);
+  return Pose(f.params, f.schedule, f.x0, f.x_lin.data(), f.x_ref.data(), f.weights, f.force_weight,
+              out);
 }
 
 struct Comparison {
@@ -113,9 +113,9 @@ TEST_P(TrotQps, SameOptimumAsTheCondensedActiveSet) {
     driver.Prepare(step, input.get());
     ASSERT_EQ(planner.Update(*input, output.get()), PlannerStatus::kOk);
     if (step % 7 == 3) {
-      const State x0 = MakeState(config.body, input->measured.position_world,
-                                 input->measured.velocity_world, input->measured.orientation,
-                                 input->measured.omega_world);
+      const State x0 =
+          MakeState(config.body, input->measured.position_world, input->measured.velocity_world,
+                    input->measured.orientation, input->measured.omega_world);
       BothForms qp;
       ASSERT_TRUE(Pose(config.body, input->schedule, x0, input->heuristic.data(),
                        input->heuristic.data(), config.weights.StateDiagonal(),
@@ -140,7 +140,8 @@ TEST(RiccatiIpm, RandomTiltedPlaneQpsHaveTheActiveSetsOptimumColdAndWarm) {
   RiccatiIpm ipm(60);
   for (int horizon : {2, 5, 20, 60}) {
     for (unsigned seed = 1; seed <= 4; ++seed) {
-      const testing::RandomQpFixture f = testing::MakeRandomQpFixture(horizon, 100 * seed + horizon);
+      const testing::RandomQpFixture f =
+          testing::MakeRandomQpFixture(horizon, 100 * seed + horizon);
       BothForms qp;
       ASSERT_TRUE(PoseFixture(f, &qp));
       const std::string where = "N " + std::to_string(horizon) + " seed " + std::to_string(seed);
