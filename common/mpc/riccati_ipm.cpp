@@ -681,8 +681,9 @@ qp::Status RiccatiIpm::Solve(const StageQp& qp, const Eigen::VectorXd* initial_f
         WriteResult(qp, it, qp::Status::kOptimal, result);
         return result->status;
       }
-      polish_below = 1e-2 * mu_;
-      if (++polish_attempts >= kPolishAttempts) polish_below = 0;
+      // A failed polish is tried once more only near the end, where the active set is plain and
+      // one recursion replaces the last interior-point iterations.
+      polish_below = ++polish_attempts >= kPolishAttempts ? 0.0 : kFinalPolishMu;
     }
     if (!Factor(qp)) return finish(it, qp::Status::kNumericalFailure);
     // Predictor (affine scaling): r_c = s ∘ λ.

@@ -127,9 +127,10 @@ class RiccatiIpm {
   static void AdjointCongruence(const Stage& st,
                                 Matrix13* out);  // Adᵀ P_{k+1} Ad over Ad's nonzeros
   enum class PolishOutcome { kAccepted, kRetry, kFailed };
-  static constexpr int kPolishRounds = 4;      // active-set corrections per polish
-  static constexpr int kPolishMaxChanges = 8;  // more changed rows (or 2 % of all) end a polish
-  static constexpr int kPolishAttempts = 3;    // polishes per solve
+  static constexpr int kPolishRounds = 4;         // active-set corrections per polish
+  static constexpr int kPolishMaxChanges = 8;     // more changed rows (or 2 % of all) end a polish
+  static constexpr int kPolishAttempts = 2;       // polishes per solve: at polish_mu, then
+  static constexpr double kFinalPolishMu = 1e-9;  // once more near the end if the first failed
   bool Polish(const StageQp& qp);
   PolishOutcome PolishOnActiveSet(const StageQp& qp);
   // The input part of one stage's factorization and solves, at the stage's fixed size NU = 3 ×
