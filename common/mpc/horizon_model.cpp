@@ -1,5 +1,7 @@
 #include "common/mpc/horizon_model.hpp"
 
+#include <cmath>
+
 namespace tvmpc::mpc {
 namespace {
 
@@ -71,6 +73,22 @@ void RolloutHorizon(const HorizonSchedule& schedule, const HorizonModel& model, 
     states[k + 1].noalias() = model.discrete[k].Ad * states[k];
     states[k + 1].noalias() += model.discrete[k].Bd * f;
     states[k + 1] += model.discrete[k].cd;
+  }
+}
+
+void ShiftedForceGuess(const HorizonSchedule& schedule, const Input* previous_forces,
+                       Eigen::Ref<Eigen::VectorXd> guess) {
+  const int N = schedule.horizon;
+  int var = 0;
+  for (int k = 0; k < N; ++k) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!schedule.in_contact[k][leg]) continue;
+      const Eigen::Vector3d f = k + 1 < N
+                                    ? Eigen::Vector3d(previous_forces[k + 1].segment<3>(3 * leg))
+                                    : Eigen::Vector3d::Zero();
+      guess.segment<3>(var) = f.squaredNorm() > 0 ? f : Eigen::Vector3d::Constant(NAN);
+      var += 3;
+    }
   }
 }
 

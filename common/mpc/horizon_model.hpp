@@ -49,4 +49,11 @@ bool FootConstraintRows(const Eigen::Matrix3d& plane_rotation, double mu, double
 void RolloutHorizon(const HorizonSchedule& schedule, const HorizonModel& model, const State& x0,
                     const Eigen::Ref<const Eigen::VectorXd>& u, Input* forces, State* states);
 
+// The warm-start guess of eq. (19) for the stage-wise solver: the previous plan's forces (full
+// 12-force layout, steps 0..N−1) shifted by one step, written in `schedule`'s condensed layout
+// into guess[0..HorizonSize); a foot with no previous force one step on (swing then, or the last
+// step) gets NaN, which the solver reads as "no guess". `guess` must hold that many entries.
+void ShiftedForceGuess(const HorizonSchedule& schedule, const Input* previous_forces,
+                       Eigen::Ref<Eigen::VectorXd> guess);
+
 }  // namespace tvmpc::mpc

@@ -132,9 +132,9 @@ PlannerStatus TvMpc::Update(const PlannerInput& input, PlannerOutput* output) {
 
   // The QP is built in the world frame translated to the measured CoM: the dynamics are translation
   // invariant, but the cost on L2 is not — about a far-away origin an L2 error is dominated by
-  // m (r × v) terms whose lever arm grows with the distance walked, which couples velocity errors into
-  // vertical motion (the trunk rose steadily in a forward trot). About the CoM the L2 weight acts on
-  // the spin angular momentum, as at the start of a walk.
+  // m (r × v) terms whose lever arm grows with the distance walked, which couples velocity errors
+  // into vertical motion (the trunk rose steadily in a forward trot). About the CoM the L2 weight
+  // acts on the spin angular momentum, as at the start of a walk.
   const Eigen::Vector3d origin = meas.position_world;
   const double m = config_.body.mass_kg;
   const State x0 = ShiftOrigin(x0_world, origin, m);
@@ -201,20 +201,7 @@ bool TvMpc::SolveStageWise(const HorizonSchedule& schedule, const State& x0, boo
   // Warm start: the previous plan shifted by one step (eq. 19's guess) for the feet in contact
   // then and now; NaN (no guess: the solver's nominal force) for the others.
   const HorizonModel& model = workspace_->model;
-  const int n = model.var_offset[N];
-  auto guess = warm_forces_.head(n);
-  if (warm) {
-    for (int k = 0; k < N; ++k) {
-      int var = model.var_offset[k];
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (!schedule.in_contact[k][leg]) continue;
-        const Eigen::Vector3d f = k + 1 < N ? Eigen::Vector3d(previous_forces_[k + 1].segment<3>(3 * leg))
-                                            : Eigen::Vector3d::Zero();
-        guess.segment<3>(var) = f.squaredNorm() > 0 ? f : Eigen::Vector3d::Constant(NAN);
-        var += 3;
-      }
-    }
-  }
+  if (warm) ShiftedForceGuess(schedule, previous_forces_.data(), warm_forces_);
   StageQp qp;
   qp.schedule = &schedule;
   qp.model = &model;

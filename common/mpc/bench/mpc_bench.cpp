@@ -134,7 +134,6 @@ SolverFigures CompareSolvers(int N, int measured) {
   qp::WarmStart previous_active;
   Eigen::VectorXd shifted = Eigen::VectorXd::Zero(kInputSize * N);
   std::array<Input, kMaxHorizon> previous_forces{};
-  HorizonSchedule previous_schedule;
   bool have_previous = false;
   auto input = std::make_unique<PlannerInput>();
   auto output = std::make_unique<PlannerOutput>();
@@ -198,17 +197,7 @@ SolverFigures CompareSolvers(int N, int measured) {
     sqp.weights = weights;
     sqp.force_weight = config.weights.force;
     // Warm guess: the previous solution one step on, for feet in contact then and now.
-    int var = 0;
-    for (int k = 0; k < N; ++k) {
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (!schedule.in_contact[k][leg]) continue;
-        const bool known = have_previous && k + 1 < N && previous_schedule.in_contact[k + 1][leg];
-        shifted.segment<3>(var) = known
-                                      ? Eigen::Vector3d(previous_forces[k + 1].segment<3>(3 * leg))
-                                      : Eigen::Vector3d::Constant(NAN);
-        var += 3;
-      }
-    }
+    ShiftedForceGuess(schedule, previous_forces.data(), shifted);
     auto t3 = std::chrono::steady_clock::now();
     ipm.Solve(sqp, nullptr, &ipm_cold);
     auto t4 = std::chrono::steady_clock::now();
@@ -235,7 +224,6 @@ SolverFigures CompareSolvers(int N, int measured) {
     // The previous solution in full 12-force layout.
     RolloutHorizon(schedule, *model, x0, ipm_cold.x, previous_forces.data(),
                    std::array<State, kMaxHorizon + 1>().data());
-    previous_schedule = schedule;
     have_previous = true;
     driver.Advance(*input, *output);
   }
