@@ -13,7 +13,8 @@ time:
 integrator:
   method: semi_explicit_euler  # cpodes | runge_kutta_merson | runge_kutta_3 | runge_kutta_2 | explicit_euler |
                                # semi_explicit_euler | semi_explicit_euler2 | verlet (docs/simulator.md, Integrators)
-  fixed_step_s: 1.0e-4        # > 0: fixed step, a whole number per tick (20 per 2 ms tick); 0 = error-controlled
+  fixed_step_s: 2.0e-4        # > 0: fixed step, a whole number per tick (10 per 2 ms tick); 0 = error-controlled
+  implicit_contact_damping: true  # fixed step: the contact damping is integrated implicitly (docs/simulator.md)
   accuracy: 3.0e-3             # error-controlled methods only (CPodes relTol, absTol 0.1x)
   max_step_s: 0.0              # 0 = only bounded by the tick
   initial_step_s: 0.0          # first step after a restart; 0 = integrator's own guess

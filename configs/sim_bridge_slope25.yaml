@@ -15,7 +15,8 @@ time:
 
 integrator:
   method: semi_explicit_euler  # as configs/sim_bridge.yaml (docs/simulator.md, Integrators)
-  fixed_step_s: 1.0e-4
+  fixed_step_s: 2.0e-4
+  implicit_contact_damping: true
   accuracy: 3.0e-3
   max_step_s: 0.0              # 0 = only bounded by the tick
   initial_step_s: 0.0          # first step after a restart; 0 = integrator's own guess

@@ -9,7 +9,7 @@ ContactForceResult EvaluateContactForce(const ContactKinematics& k, double frict
   ContactForceResult r;
   if (!(k.depth_m > 0.0)) return r;
   const double d15 = k.depth_m * std::sqrt(k.depth_m);
-  const double fn = p.stiffness_n_per_m1_5 * d15 * (1.0 + 1.5 * p.dissipation_s_per_m * k.depth_rate_m_s);
+  const double fn = p.stiffness_n_per_m1_5 * d15 * (1.0 + 1.5 * p.dissipation_s_per_m * k.damping_scale * k.depth_rate_m_s);
   r.in_contact = true;
   if (fn <= 0.0) return r;  // separating faster than the restitution allows: no pull
   r.normal_force_n = fn;
@@ -28,6 +28,13 @@ ContactForceResult EvaluateContactForce(const ContactKinematics& k, double frict
   }
   r.f_W = fn * k.normal_W + ft;
   return r;
+}
+
+double ImplicitDampingScale(double depth_m, double inverse_mass_per_kg, double step_s, const ContactParams& p) {
+  if (!(depth_m > 0.0) || !(step_s > 0.0) || !(inverse_mass_per_kg > 0.0)) return 1.0;
+  const double b = 1.5 * p.dissipation_s_per_m * p.stiffness_n_per_m1_5 * depth_m * std::sqrt(depth_m);
+  const double x = step_s * b * inverse_mass_per_kg;
+  return x < 1e-8 ? 1.0 : -std::expm1(-x) / x;
 }
 
 double ContactElasticEnergy(const ContactKinematics& k, const ContactParams& p) {

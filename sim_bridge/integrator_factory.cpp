@@ -57,14 +57,21 @@ bool ParseIntegratorSpec(const std::string& spec, double tick_s, IntegratorConfi
     start = colon + 1;
   }
   IntegratorConfig c = *config;
-  if (parts.size() > 3 || !IntegratorMethodFromName(parts[0], &c.method)) {
-    *error = "'" + spec + "' is not METHOD[:FIXED_STEP_S[:ACCURACY]] with a known method";
+  if (parts.size() > 4 || !IntegratorMethodFromName(parts[0], &c.method)) {
+    *error = "'" + spec + "' is not METHOD[:FIXED_STEP_S[:ACCURACY[:implicit|explicit]]] with a known method";
     return false;
+  }
+  if (parts.size() > 3) {
+    if (parts[3] != "implicit" && parts[3] != "explicit") {
+      *error = "'" + spec + "': the contact damping is 'implicit' or 'explicit', not '" + parts[3] + "'";
+      return false;
+    }
+    c.implicit_contact_damping = parts[3] == "implicit";
   }
   c.fixed_step_s = 0.0;
   try {
     if (parts.size() > 1) c.fixed_step_s = std::stod(parts[1]);
-    if (parts.size() > 2) c.accuracy = std::stod(parts[2]);
+    if (parts.size() > 2 && !parts[2].empty()) c.accuracy = std::stod(parts[2]);
   } catch (const std::exception&) {
     *error = "'" + spec + "': the step and accuracy must be numbers";
     return false;

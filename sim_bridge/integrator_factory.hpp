@@ -29,8 +29,9 @@ bool IntegratorMethodFromName(const std::string& name, IntegratorMethod* method)
 // number of steps (every tick then ends on a step boundary).
 std::string IntegratorConfigProblem(const IntegratorConfig& config, double tick_s);
 
-// "METHOD[:FIXED_STEP_S[:ACCURACY]]" (e.g. "cpodes", "semi_explicit_euler:1e-4") applied over *config;
-// false with *error set when the text or the resulting combination is bad.
+// "METHOD[:FIXED_STEP_S[:ACCURACY[:implicit|explicit]]]" (e.g. "cpodes", "semi_explicit_euler:1e-4",
+// "semi_explicit_euler:1e-4::explicit") applied over *config: the last part sets implicit_contact_damping, an
+// empty ACCURACY keeps the config's. False with *error set when the text or the resulting combination is bad.
 bool ParseIntegratorSpec(const std::string& spec, double tick_s, IntegratorConfig* config, std::string* error);
 
 // Throws std::invalid_argument for a combination the config loader should have refused.

@@ -77,6 +77,8 @@ SimConfig LoadSimConfig(const std::string& path) {
   c.integrator.max_step_s = NonNegative(integ, "max_step_s");
   c.integrator.initial_step_s = NonNegative(integ, "initial_step_s");
   c.integrator.restart_on_command = integ.Get<bool>("restart_on_command");
+  c.integrator.implicit_contact_damping =
+      integ.Has("implicit_contact_damping") ? integ.Get<bool>("implicit_contact_damping") : true;
 
   const config::Node motor = root.Child("motor");
   c.motor.torque_limit_nm = PerLeg(motor, "torque_limit_nm");

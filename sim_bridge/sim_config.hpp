@@ -42,6 +42,7 @@ struct IntegratorConfig {
   double max_step_s = 0.0;              // 0 = no limit below the tick
   double initial_step_s = 0.0;          // first step after a (re)start; 0 = integrator's choice
   bool restart_on_command = false;      // restart the integrator when the joint command changes
+  bool implicit_contact_damping = true; // fixed step: contact damping integrated implicitly (contact_model.hpp)
 };
 
 struct ImuConfig {

@@ -37,6 +37,7 @@ struct ContactPair {
   bool anchored = false;
   st::Vec3 material_B{0.0};  // material point of the sphere (body frame) the bristle is attached to
   st::Vec3 anchor_W{0.0};    // where the bristle is attached on the surface
+  double inverse_normal_mass = 0.0;  // n^T J M^-1 J^T n at the tick's start [1/kg]; 0 = not computed (far away)
 };
 
 // Inputs the force elements read while the integrator runs; changed only between ticks.
@@ -51,7 +52,12 @@ struct ForceInputs {
   ContactParams contact;
   st::Vec3 push_force_W{0.0};
   double push_end_s = -1.0;
+  double implicit_damping_step_s = 0.0;  // > 0: the contact damping is integrated implicitly at this step
 };
+
+// Spheres closer to the terrain than this at the start of a tick get their contact mobility computed for the
+// implicit damping (a foot descends < 1 cm per tick even at a leap's landing).
+constexpr double kMobilityMarginM = 0.03;
 
 // Geometry and kinematics of one pair at a realized state (Velocity stage or later).
 struct PairEval {
@@ -113,6 +119,8 @@ struct Model {
     } else {
       e->kin.stretch_W.setZero();
     }
+    e->kin.damping_scale = ImplicitDampingScale(g.depth_m, pair.inverse_normal_mass,
+                                                inputs->implicit_damping_step_s, inputs->contact);
     e->force = EvaluateContactForce(e->kin, surface.friction, inputs->contact);
   }
 };
@@ -206,6 +214,7 @@ struct SimCore::Impl {
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
   int64_t failures = 0;
+  st::Vector mobility_force, mobility_accel;  // work vectors of UpdateMobility (length nu)
 
   st::State& State() { return integrator->updAdvancedState(); }
   const st::State& State() const { return integrator->getState(); }
@@ -237,6 +246,34 @@ struct SimCore::Impl {
       pair.anchor_W = p_c - ToVec3(stretch);
     }
   }
+
+  // Inverse effective mass along the surface normal (n^T J M^-1 J^T n at the sphere's lowest point) of every pair
+  // within kMobilityMarginM of touching, once per tick: one O(n) M^-1 product per such pair (the mass matrix and
+  // the normal change little within a tick). Only used by the implicit damping.
+  void UpdateMobility(const st::State& s, const Terrain& terrain) {
+    const SimbodyRobot& r = *robot;
+    const bool wanted = inputs.implicit_damping_step_s > 0.0;
+    for (ContactPair& pair : pairs) {
+      pair.inverse_normal_mass = 0.0;
+      if (!wanted) continue;
+      const ContactSphere& sp = r.spheres[pair.sphere];
+      const st::MobilizedBody& body = r.matter.getMobilizedBody(sp.body);
+      const st::Transform& X_GB = body.getBodyTransform(s);
+      SurfaceContact g;
+      SphereSurfaceContact(terrain.surfaces[pair.surface], ToEigen(X_GB * sp.center_B), sp.radius_m, &g);
+      if (g.depth_m < -kMobilityMarginM) continue;
+      const st::Vec3 n = ToVec3(g.normal_W);
+      const st::Vec3 station_B = ~X_GB * ToVec3(g.point_W);
+      r.matter.multiplyByStationJacobianTranspose(s, sp.body, station_B, n, mobility_force);
+      r.matter.multiplyByMInv(s, mobility_force, mobility_accel);
+      pair.inverse_normal_mass = st::dot(n, r.matter.multiplyByStationJacobian(s, sp.body, station_B, mobility_accel));
+    }
+  }
+
+  void StartTick(const Terrain& terrain) {
+    UpdateAnchors(integrator->getState(), terrain);
+    UpdateMobility(integrator->getState(), terrain);
+  }
 };
 
 SimCore::SimCore(const SimConfig& config, const Terrain& terrain)
@@ -250,6 +287,8 @@ SimCore::SimCore(const SimConfig& config, const Terrain& terrain)
   im.inputs.motor.viscous_nm_s_rad = r.joint_damping_nm_s_rad;
   im.inputs.motor.coulomb_nm = r.joint_friction_nm;
   im.inputs.contact = config.contact;
+  im.inputs.implicit_damping_step_s =
+      config.integrator.implicit_contact_damping ? config.integrator.fixed_step_s : 0.0;
   for (int s = 0; s < static_cast<int>(r.spheres.size()); ++s)
     for (int f = 0; f < static_cast<int>(terrain_.surfaces.size()); ++f) im.pairs.push_back({s, f});
   if (config.rotors.enabled) {
@@ -356,7 +395,7 @@ bool SimCore::ResetToPose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& 
   im.normal.reset();
   tick_ = 0;
   im.integrator->initialize(s);
-  im.UpdateAnchors(im.integrator->getState(), terrain_);
+  im.StartTick(terrain_);
   im.inputs_changed = false;
   return true;
 }
@@ -417,7 +456,7 @@ StepStatus SimCore::Step() {
     return StepStatus::kIntegratorFailed;
   }
   ++tick_;
-  im.UpdateAnchors(im.integrator->getState(), terrain_);
+  im.StartTick(terrain_);
   im.State().invalidateAllCacheAtOrAbove(st::Stage::Dynamics);
   return StepStatus::kOk;
 }

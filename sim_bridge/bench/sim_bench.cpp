@@ -158,7 +158,21 @@ struct ReplaySetting {
   tvmpc::sim::IntegratorConfig integrator;
 };
 
-// "--integrator METHOD[:FIXED_STEP_S[:ACCURACY]]" (e.g. semi_explicit_euler:0.000125); false on a bad spec.
+// "semi_explicit_euler h=0.1 ms" (fixed step; "expl." when the contact damping is explicit) or "cpodes 3e-03".
+std::string SettingLabel(const tvmpc::sim::IntegratorConfig& c) {
+  const std::string name = tvmpc::sim::IntegratorMethodName(c.method);
+  char label[96];
+  if (c.fixed_step_s > 0.0) {
+    std::snprintf(label, sizeof(label), "%s h=%.3g ms%s", name.c_str(), 1e3 * c.fixed_step_s,
+                  c.implicit_contact_damping ? "" : " expl.");
+  } else {
+    std::snprintf(label, sizeof(label), "%s %.0e", name.c_str(), c.accuracy);
+  }
+  return label;
+}
+
+// "--integrator METHOD[:FIXED_STEP_S[:ACCURACY[:implicit|explicit]]]" (e.g. semi_explicit_euler:0.000125);
+// false on a bad spec.
 bool ParseIntegratorSpec(const std::string& spec, const SimConfig& base, ReplaySetting* out) {
   std::string error;
   out->integrator = base.integrator;
@@ -166,14 +180,7 @@ bool ParseIntegratorSpec(const std::string& spec, const SimConfig& base, ReplayS
     std::fprintf(stderr, "sim_bench: --integrator %s\n", error.c_str());
     return false;
   }
-  const std::string name = tvmpc::sim::IntegratorMethodName(out->integrator.method);
-  char label[96];
-  if (out->integrator.fixed_step_s > 0.0) {
-    std::snprintf(label, sizeof(label), "%s h=%.3g ms", name.c_str(), 1e3 * out->integrator.fixed_step_s);
-  } else {
-    std::snprintf(label, sizeof(label), "%s %.0e", name.c_str(), out->integrator.accuracy);
-  }
-  out->label = label;
+  out->label = SettingLabel(out->integrator);
   return true;
 }
 
@@ -190,10 +197,9 @@ int RunReplay(const std::string& path, double seconds, bool reference, const std
                 "recorded run, its deviation from the recording is not a physics check\n",
                 first);
   }
-  std::printf("sim_bench replay of %s: %d ticks (%.2f s of sim time), default config (%s %.0e); CPU s per "
+  std::printf("sim_bench replay of %s: %d ticks (%.2f s of sim time), default config (%s); CPU s per "
               "simulated s (RTF = its inverse)\n",
-              path.c_str(), ticks, sim_s, tvmpc::sim::IntegratorMethodName(base.integrator.method).c_str(),
-              base.integrator.accuracy);
+              path.c_str(), ticks, sim_s, SettingLabel(base.integrator).c_str());
   ReplayResult ref;
   if (reference) {
     SimConfig c = base;
@@ -204,10 +210,7 @@ int RunReplay(const std::string& path, double seconds, bool reference, const std
   }
   std::vector<ReplaySetting> todo = settings;
   if (todo.empty()) {
-    char label[64];
-    std::snprintf(label, sizeof(label), "%s %.0e (config)", tvmpc::sim::IntegratorMethodName(base.integrator.method).c_str(),
-                  base.integrator.accuracy);
-    todo.push_back({label, base.integrator});
+    todo.push_back({SettingLabel(base.integrator) + " (config)", base.integrator});
   }
   for (const ReplaySetting& setting : todo) {
     SimConfig c = base;
@@ -228,13 +231,28 @@ int RunReplay(const std::string& path, double seconds, bool reference, const std
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: sim_bench [SECONDS=4] [--config FILE] [--integrator SPEC ...]\n"
+    "       sim_bench --replay FILE.jsonl [--seconds S] [--reference] [--accuracy A ...] [--integrator SPEC ...]\n"
+    "SPEC: METHOD[:FIXED_STEP_S[:ACCURACY[:implicit|explicit]]], e.g. semi_explicit_euler:2e-4 or\n"
+    "      semi_explicit_euler:1e-4::explicit (contact damping integrated explicitly); methods: cpodes,\n"
+    "      runge_kutta_merson, runge_kutta_3, runge_kutta_2, explicit_euler, semi_explicit_euler,\n"
+    "      semi_explicit_euler2, verlet. Prints CPU s per simulated s; docs/simulator.md has the figures.\n";
+
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+  }
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--config") ConfigPathSlot() = argv[i + 1];
   }
   if (argc > 1 && std::string(argv[1]) == "--replay") {
     if (argc < 3) {
-      std::fprintf(stderr, "usage: sim_bench --replay FILE.jsonl [--seconds S] [--reference] [--accuracy A ...] [--integrator METHOD[:FIXED_STEP_S[:ACCURACY]] ...]\n");
+      std::fprintf(stderr, "%s", kUsage);
       return 2;
     }
     double seconds = 1e9;

@@ -60,9 +60,9 @@ TEST(SimConfigLoad, BadValuesNameTheKey) {
   ExpectConfigError(EditedConfig("sim_bad_vec.yaml", "torque_limit_nm: [17.0, 17.0, 26.0]", "torque_limit_nm: [17.0, 26.0]"),
                     "motor.torque_limit_nm");
   // Integrator: the fixed step must suit the method and divide the 2 ms tick.
-  ExpectConfigError(EditedConfig("sim_bad_step.yaml", "fixed_step_s: 1.0e-4", "fixed_step_s: 3.0e-4"),
+  ExpectConfigError(EditedConfig("sim_bad_step.yaml", "fixed_step_s: 2.0e-4", "fixed_step_s: 3.0e-4"),
                     "integrator.fixed_step_s");
-  ExpectConfigError(EditedConfig("sim_bad_step0.yaml", "fixed_step_s: 1.0e-4", "fixed_step_s: 0.0"),
+  ExpectConfigError(EditedConfig("sim_bad_step0.yaml", "fixed_step_s: 2.0e-4", "fixed_step_s: 0.0"),
                     "integrator.fixed_step_s");
   ExpectConfigError(EditedConfig("sim_bad_cpodes.yaml", "method: semi_explicit_euler", "method: cpodes"),
                     "integrator.fixed_step_s");
@@ -80,7 +80,15 @@ TEST(SimConfigLoad, IntegratorSpecsOverrideTheConfig) {
   EXPECT_EQ(c.method, IntegratorMethod::kRungeKutta3);
   EXPECT_EQ(c.fixed_step_s, 2.5e-4);
   EXPECT_EQ(c.accuracy, 1e-4);
-  for (const char* bad : {"rk4", "cpodes:1e-4", "semi_explicit_euler", "verlet:3e-4", "verlet:x", "a:b:c:d"}) {
+  EXPECT_TRUE(c.implicit_contact_damping);
+  ASSERT_TRUE(ParseIntegratorSpec("semi_explicit_euler:1e-4::explicit", 0.002, &c, &error)) << error;
+  EXPECT_EQ(c.fixed_step_s, 1e-4);
+  EXPECT_EQ(c.accuracy, 1e-4);  // empty ACCURACY keeps the previous value
+  EXPECT_FALSE(c.implicit_contact_damping);
+  ASSERT_TRUE(ParseIntegratorSpec("semi_explicit_euler:2e-4:1e-3:implicit", 0.002, &c, &error)) << error;
+  EXPECT_TRUE(c.implicit_contact_damping);
+  for (const char* bad : {"rk4", "cpodes:1e-4", "semi_explicit_euler", "verlet:3e-4", "verlet:x", "a:b:c:d",
+                          "semi_explicit_euler:2e-4::implicitly", "semi_explicit_euler:2e-4:1e-3:explicit:x"}) {
     const IntegratorConfig before = c;
     EXPECT_FALSE(ParseIntegratorSpec(bad, 0.002, &c, &error)) << bad;
     EXPECT_NE(error.find(bad), std::string::npos) << error;

@@ -27,17 +27,20 @@ Terrain Slope(double pitch_rad, double friction) {
   return t;
 }
 
-// The physics checks run for every integrator a user can pick as validated: today's default CPodes setting and
-// the fixed-step semi-explicit Euler (docs/simulator.md, "Integrators"); the shipped config must be one of them.
+// The physics checks run for every integrator a user can pick as validated: the former CPodes default, the former
+// fixed-step default (0.1 ms, contact damping explicit) and today's (0.2 ms, contact damping implicit)
+// (docs/simulator.md, "Integrators"); the shipped config must be one of them.
 struct IntegratorCase {
   const char* name;
   IntegratorMethod method;
   double fixed_step_s;
   double accuracy;
+  bool implicit_damping;
 };
 const IntegratorCase kIntegratorCases[] = {
-    {"cpodes_3e3", IntegratorMethod::kCpodes, 0.0, 3e-3},
-    {"semi_explicit_euler_100us", IntegratorMethod::kSemiExplicitEuler, 1.0e-4, 3e-3},
+    {"cpodes_3e3", IntegratorMethod::kCpodes, 0.0, 3e-3, true},
+    {"semi_explicit_euler_100us_explicit", IntegratorMethod::kSemiExplicitEuler, 1.0e-4, 3e-3, false},
+    {"semi_explicit_euler_200us_implicit", IntegratorMethod::kSemiExplicitEuler, 2.0e-4, 3e-3, true},
 };
 
 SimConfig TestConfig(const IntegratorCase& ic) {
@@ -45,6 +48,7 @@ SimConfig TestConfig(const IntegratorCase& ic) {
   c.integrator.method = ic.method;
   c.integrator.fixed_step_s = ic.fixed_step_s;
   c.integrator.accuracy = ic.accuracy;
+  c.integrator.implicit_contact_damping = ic.implicit_damping;
   return c;
 }
 
@@ -57,7 +61,8 @@ TEST(SimCore, ShippedConfigUsesAnIntegratorTheseChecksCover) {
   bool covered = false;
   for (const IntegratorCase& ic : kIntegratorCases) {
     covered = covered || (c.integrator.method == ic.method && c.integrator.fixed_step_s == ic.fixed_step_s &&
-                          (ic.fixed_step_s > 0.0 || c.integrator.accuracy == ic.accuracy));
+                          (ic.fixed_step_s > 0.0 || c.integrator.accuracy == ic.accuracy) &&
+                          (ic.fixed_step_s == 0.0 || c.integrator.implicit_contact_damping == ic.implicit_damping));
   }
   EXPECT_TRUE(covered) << "configs/sim_bridge.yaml picks an integrator setting the physics checks do not run";
 }

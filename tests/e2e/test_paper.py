@@ -73,9 +73,13 @@ class SlopeVariant(Slope25):
     slope laid at another angle, friction or compass direction (tests/e2e/terrain_family.py writes the terrain, start
     yaw, scenario plane and balance pitch from the three numbers; the robot starts facing uphill). The friction
     pyramids hold >= 0.9 mu in every direction of the plane, so the fall line along a world axis is no harder than the
-    diagonal (the former 4-sided pyramid allowed 0.42 < tan 25 deg along an axis)."""
+    diagonal (the former 4-sided pyramid allowed 0.42 < tan 25 deg along an axis).
+    Velocity bound 0.11 m/s (the scenario's is 0.12): two of these tests side by side (ctest -j2) measured 0.068-0.093
+    m/s against 0.062-0.072 alone, with the former simulator step as with today's (the tick at which a velocity
+    command takes effect depends on process scheduling, docs/architecture.md); 0.09 failed on a loaded run."""
     angle_deg, mu, azimuth_deg = 25.0, 0.6, 0.0
     estimated = False
+    max_rms_velocity_m_s = 0.11
 
     def test_up_across_down(self):
         out = tempfile.mkdtemp(prefix="tvmpc-e2e-slope-variant-")
