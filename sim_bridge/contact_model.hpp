@@ -11,9 +11,9 @@
 //   then |f_t| is capped at mu f_n; when the cap is active the pair is sliding and the simulator moves the
 //   anchor so that the spring stays at the cap (slip), see UpdateAnchorStretch().
 // Implicit damping (fixed-step integration only): the normal damper b = 1.5 c k d^1.5 acts on the foot's small
-//   effective mass m along the normal, and an explicit velocity update is unstable once h b / m > 2. The damping
-//   term is then multiplied by damping_scale = 1 / (1 + h b / m), the force an implicit (backward) Euler step of
-//   the damper gives; 1 (the plain law) when h = 0 or m is unknown. See ImplicitDampingScale().
+//   effective mass m along the normal, and an explicit velocity update is unstable once x = h b / m > 2. The
+//   damping term is then multiplied by damping_scale = (1 - e^-x) / x, with which one explicit step of the damper
+//   is its exact decay e^-x; 1 (the plain law) when h = 0 or m is unknown. See ImplicitDampingScale().
 // Units: N, m, s. Frames: all vectors in world W. Allocation-free, never throws.
 #include <Eigen/Dense>
 
@@ -48,7 +48,7 @@ ContactForceResult EvaluateContactForce(const ContactKinematics& k, double frict
                                         const ContactParams& p);
 
 // Factor of the normal damping term for a fixed integration step h [s] and the inverse effective mass of the
-// contact point along the normal [1/kg] (n^T J M^-1 J^T n): 1 / (1 + h b inverse_mass), b = 1.5 c k d^1.5.
+// contact point along the normal [1/kg] (n^T J M^-1 J^T n): (1 - e^-x) / x, x = h b inverse_mass, b = 1.5 c k d^1.5.
 // Returns 1 when not penetrating, h <= 0 or inverse_mass <= 0.
 double ImplicitDampingScale(double depth_m, double inverse_mass_per_kg, double step_s, const ContactParams& p);
 

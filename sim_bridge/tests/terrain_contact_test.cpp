@@ -109,29 +109,30 @@ TEST(ContactLaw, NormalForceIsZeroWithoutPenetrationAndHuntCrossleyInside) {
   EXPECT_EQ(EvaluateContactForce(k, 0.8, p).normal_force_n, 0.0);
 }
 
-// The implicit damping scale makes one explicit velocity step with the scaled damper equal to a backward-Euler
-// step of the plain damper (v+ = v / (1 + h b / m)), stable where the explicit step is not (h b / m > 2).
-TEST(ContactLaw, ImplicitDampingScaleGivesTheBackwardEulerStepOfTheDamper) {
+// The implicit damping scale makes one explicit velocity step with the scaled damper equal to the exact decay of the
+// damper alone over the step (v+ = v e^-x, x = h b / m), stable where the plain explicit step is not (x > 2).
+TEST(ContactLaw, ImplicitDampingScaleGivesTheExactDecayOfTheDamperOverOneStep) {
   ContactParams p;
   const double depth = 2e-3, mass = 0.02, h = 2e-4;
   const double elastic = p.stiffness_n_per_m1_5 * std::pow(depth, 1.5);
   const double b = 1.5 * p.dissipation_s_per_m * elastic;
-  ASSERT_GT(h * b / mass, 2.0);  // the explicit damper step diverges at this depth
+  const double x = h * b / mass;
+  ASSERT_GT(x, 2.0);  // the plain explicit damper step diverges at this depth: |1 - x| > 1
   ContactKinematics k;
   k.depth_m = depth;
   k.depth_rate_m_s = 0.05;  // approaching
   k.damping_scale = ImplicitDampingScale(depth, 1.0 / mass, h, p);
-  EXPECT_NEAR(k.damping_scale, 1.0 / (1.0 + h * b / mass), 1e-12);
+  EXPECT_NEAR(k.damping_scale, (1.0 - std::exp(-x)) / x, 1e-12);
   const double damping_force = EvaluateContactForce(k, 0.8, p).normal_force_n - elastic;
   const double v = -k.depth_rate_m_s;  // normal velocity of the sphere (outward normal)
   const double v_next = v + h * damping_force / mass;
-  EXPECT_NEAR(v_next, v / (1.0 + h * b / mass), 1e-12);
+  EXPECT_NEAR(v_next, v * std::exp(-x), 1e-12);
   // The plain law wherever the step or the mass is unknown, and without penetration.
   EXPECT_EQ(ImplicitDampingScale(depth, 1.0 / mass, 0.0, p), 1.0);
   EXPECT_EQ(ImplicitDampingScale(depth, 0.0, h, p), 1.0);
   EXPECT_EQ(ImplicitDampingScale(-1e-4, 1.0 / mass, h, p), 1.0);
-  // Small steps leave the law nearly unchanged.
-  EXPECT_NEAR(ImplicitDampingScale(depth, 1.0 / mass, 1e-7, p), 1.0, 1e-2);
+  // Small steps leave the law nearly unchanged (factor 1 - x/2 + ...).
+  EXPECT_NEAR(ImplicitDampingScale(depth, 1.0 / mass, 1e-7, p), 1.0 - 0.5 * 1e-7 * b / mass, 1e-6);
 }
 
 TEST(ContactLaw, BristleSticksBelowTheCapAndSlipsAtIt) {
