@@ -316,8 +316,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"folded", "standing"}));
   std::string integrator;
   extra.add_option("--integrator", integrator,
-                   "METHOD[:FIXED_STEP_S[:ACCURACY]], e.g. cpodes or semi_explicit_euler:1e-4; overrides "
-                   "integrator.method / fixed_step_s / accuracy");
+                   "METHOD[:FIXED_STEP_S[:ACCURACY[:implicit|explicit]]], e.g. cpodes or "
+                   "semi_explicit_euler:1e-4::explicit; overrides integrator.method / fixed_step_s / accuracy / "
+                   "implicit_contact_damping");
   CLI::Option* lock_flag = extra.add_flag("--lockstep", lockstep, "lockstep time (overrides time.mode)");
   extra.add_flag("--realtime", realtime, "wall-clock time (overrides time.mode)")->excludes(lock_flag);
   service::Options options = service::ParseOptions(
