@@ -26,6 +26,28 @@ std::string Describe(const YAML::Node& n) {
   return "a mapping";
 }
 
+// A key given twice in one mapping is an error (yaml-cpp keeps both and a lookup returns the first, so an
+// appended "override" would be ignored without a word): names the file, the line of the second one and the path.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, const std::string& file) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      RejectDuplicateKeys(node[i], prefix + "[" + std::to_string(i) + "]", file);
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<complex key>");
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (!seen.insert(key).second) {
+      throw ConfigError(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": duplicate key '" + path +
+                        "' (each key may appear once per mapping)");
+    }
+    RejectDuplicateKeys(kv.second, path, file);
+  }
+}
+
 std::shared_ptr<Node::State> MakeRoot(const YAML::Node& yaml, const std::string& file) {
   if (!yaml.IsMap()) {
     throw ConfigError(file + ": expected a YAML mapping at the top level, got " + Describe(yaml));
@@ -55,6 +77,7 @@ Node Node::FromString(const std::string& text, const std::string& source) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
+  RejectDuplicateKeys(yaml, "", source);
   return Node(MakeRoot(yaml, source));
 }
 

@@ -58,6 +58,20 @@ TEST(YamlConfig, MissingWrongTypeAndBadEnumAreClearErrors) {
             std::string::npos);
 }
 
+TEST(YamlConfig, DuplicateKeysAreErrorsNamingFileLineAndPath) {
+  const std::string top = ErrorOf([] { Node::FromString("rate_hz: 500\nkp: 1\nrate_hz: 1000\n", "dup.yaml"); });
+  EXPECT_NE(top.find("dup.yaml:3: duplicate key 'rate_hz'"), std::string::npos) << top;
+  const std::string nested =
+      ErrorOf([] { Node::FromString("gains:\n  kp: 1\n  kd: 2\n  kp: 3\n", "nested.yaml"); });
+  EXPECT_NE(nested.find("nested.yaml:4: duplicate key 'gains.kp'"), std::string::npos) << nested;
+  const std::string in_list = ErrorOf(
+      [] { Node::FromString("phases:\n  - {name: a, duration_s: 1}\n  - {name: b, name: c}\n", "list.yaml"); });
+  EXPECT_NE(in_list.find("duplicate key 'phases[1].name'"), std::string::npos) << in_list;
+  // The same key in different mappings is fine.
+  const Node ok = Node::FromString("a: {kp: 1}\nb: {kp: 2}\n", "ok.yaml");
+  EXPECT_EQ(ok.Child("b").Get<int>("kp"), 2);
+}
+
 TEST(YamlConfig, SyntaxErrorsAndMissingFiles) {
   const std::string syntax = ErrorOf([] { Node::FromString("a: [1, 2\nb: 3\n", "bad.yaml"); });
   EXPECT_NE(syntax.find("bad.yaml:"), std::string::npos) << syntax;
