@@ -329,7 +329,7 @@ int main(int argc, char** argv) {
   try {
     const std::string config_path =
         options.config_path.empty() ? std::string(TVMPC_SOURCE_DIR) + "/configs/sim_bridge.yaml" : options.config_path;
-    sim::SimConfig cfg = sim::LoadSimConfig(config_path);
+    sim::SimConfig cfg = sim::LoadSimConfig(config_path, options.sets);
     if (!terrain_file.empty()) cfg.terrain_file = terrain_file;
     if (initial == "folded") cfg.initial.pose = sim::InitialPose::kFolded;
     if (initial == "standing") cfg.initial.pose = sim::InitialPose::kStanding;

@@ -42,8 +42,8 @@ Eigen::Matrix<double, kNumJoints, 1> PerLeg(const config::Node& node, const std:
 
 }  // namespace
 
-SimConfig LoadSimConfig(const std::string& path) {
-  const config::Node root = config::Node::LoadFile(path);
+SimConfig LoadSimConfig(const std::string& path, const std::vector<std::string>& sets) {
+  const config::Node root = config::Node::LoadFile(path, sets);
   SimConfig c;
   c.urdf_file = ResolvePath(path, root.Get<std::string>("urdf_file"));
   c.terrain_file = ResolvePath(path, root.Get<std::string>("terrain_file"));

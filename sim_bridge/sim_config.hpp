@@ -4,6 +4,7 @@
 // folder of the YAML file.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -104,6 +105,6 @@ struct SimConfig {
 };
 
 // Loads configs/sim_bridge.yaml-style files; throws config::ConfigError naming the file and key.
-SimConfig LoadSimConfig(const std::string& path);
+SimConfig LoadSimConfig(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace tvmpc::sim

@@ -1,5 +1,6 @@
 #include "common/config/yaml_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -15,6 +16,7 @@ struct Node::State {
   YAML::Node yaml;
   mutable std::set<std::string> read_keys;
   mutable std::vector<std::shared_ptr<State>> children;
+  std::shared_ptr<const std::set<std::string>> overridden;  // key paths given with --set (shared by the tree)
 };
 
 namespace {
@@ -48,6 +50,43 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, cons
   }
 }
 
+// Applies one "key.path=value" override to the parsed document (see Node::LoadFile); returns the key path.
+std::string ApplyOverride(YAML::Node root, const std::string& text, const std::string& file) {
+  const size_t eq = text.find('=');
+  const std::string path = eq == std::string::npos ? std::string() : text.substr(0, eq);
+  std::vector<std::string> keys;
+  for (size_t start = 0; eq != std::string::npos && start <= path.size();) {
+    const size_t dot = path.find('.', start);
+    keys.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) keys.clear();
+  if (keys.empty()) throw ConfigError(file + ": --set '" + text + "': expected key.path=value");
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ": --set '" + text + "': the value is not YAML (" + e.msg + ")");
+  }
+  if (!value.IsDefined() || value.IsNull()) throw ConfigError(file + ": --set '" + text + "': no value after '='");
+  YAML::Node node = root;
+  std::string walked;
+  for (size_t i = 0; i + 1 < keys.size(); ++i) {
+    walked += (walked.empty() ? "" : ".") + keys[i];
+    YAML::Node child = node[keys[i]];
+    if (!child.IsDefined()) {
+      node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      child = node[keys[i]];
+    } else if (!child.IsMap()) {
+      throw ConfigError(file + ": --set '" + text + "': '" + walked + "' is not a mapping");
+    }
+    node.reset(child);  // rebind (operator= would overwrite the referenced node's content)
+  }
+  node[keys.back()] = value;
+  return path;
+}
+
 std::shared_ptr<Node::State> MakeRoot(const YAML::Node& yaml, const std::string& file) {
   if (!yaml.IsMap()) {
     throw ConfigError(file + ": expected a YAML mapping at the top level, got " + Describe(yaml));
@@ -62,15 +101,15 @@ std::shared_ptr<Node::State> MakeRoot(const YAML::Node& yaml, const std::string&
 
 Node::Node(std::shared_ptr<State> state) : state_(std::move(state)) {}
 
-Node Node::LoadFile(const std::string& path) {
+Node Node::LoadFile(const std::string& path, const std::vector<std::string>& sets) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open config file");
   std::stringstream text;
   text << in.rdbuf();
-  return FromString(text.str(), path);
+  return FromString(text.str(), path, sets);
 }
 
-Node Node::FromString(const std::string& text, const std::string& source) {
+Node Node::FromString(const std::string& text, const std::string& source, const std::vector<std::string>& sets) {
   YAML::Node yaml;
   try {
     yaml = YAML::Load(text);
@@ -78,7 +117,13 @@ Node Node::FromString(const std::string& text, const std::string& source) {
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   RejectDuplicateKeys(yaml, "", source);
-  return Node(MakeRoot(yaml, source));
+  auto overridden = std::make_shared<std::set<std::string>>();
+  if (yaml.IsMap()) {
+    for (const std::string& set : sets) overridden->insert(ApplyOverride(yaml, set, source));
+  }
+  auto root = MakeRoot(yaml, source);
+  root->overridden = std::move(overridden);
+  return Node(root);
 }
 
 const std::string& Node::file() const { return state_->file; }
@@ -88,7 +133,12 @@ std::string Node::KeyPath(const std::string& key) const {
 }
 
 void Node::Fail(const std::string& key, const std::string& message) const {
-  throw ConfigError(state_->file + ": key '" + KeyPath(key) + "': " + message);
+  const std::string path = KeyPath(key);
+  bool set = false;  // the key, or a mapping an override created on the way to its key
+  if (state_->overridden != nullptr) {
+    for (const std::string& o : *state_->overridden) set = set || o == path || o.rfind(path + ".", 0) == 0;
+  }
+  throw ConfigError(state_->file + ": key '" + path + "': " + message + (set ? " (given with --set)" : ""));
 }
 
 void Node::Check(bool condition, const std::string& key, const std::string& expected) const {
@@ -222,6 +272,7 @@ Node Node::Child(const std::string& key) const {
   s->file = state_->file;
   s->prefix = KeyPath(key);
   s->yaml = n;
+  s->overridden = state_->overridden;
   state_->children.push_back(s);
   return Node(s);
 }
@@ -239,6 +290,7 @@ std::vector<Node> Node::ChildList(const std::string& key) const {
     s->file = state_->file;
     s->prefix = path;
     s->yaml = n[i];
+    s->overridden = state_->overridden;
     state_->children.push_back(s);
     out.push_back(Node(s));
   }

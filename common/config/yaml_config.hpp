@@ -30,9 +30,14 @@ class ConfigError : public std::runtime_error {
 class Node {
  public:
   // Parse a file; the root must be a mapping. Throws ConfigError (file missing, YAML syntax error with line).
-  static Node LoadFile(const std::string& path);
+  // `sets`: command-line overrides "key.path=value" (a service's repeatable --set), applied to the parsed file
+  // before anything is read, so that each is validated exactly as the file's own value would be (unknown key,
+  // type, range); VALUE is YAML ("0.5", "[1, 0, 0]", "true", "cpodes"). A missing intermediate mapping is
+  // created (an unknown key is then reported by Finish()). Errors about a set key say "(given with --set)".
+  static Node LoadFile(const std::string& path, const std::vector<std::string>& sets = {});
   // Parse text (tests, embedded defaults); `source` names it in messages.
-  static Node FromString(const std::string& text, const std::string& source = "<string>");
+  static Node FromString(const std::string& text, const std::string& source = "<string>",
+                         const std::vector<std::string>& sets = {});
 
   // Required scalar of type T (double, int, unsigned, bool, std::string).
   template <class T>

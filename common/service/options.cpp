@@ -81,6 +81,11 @@ Options ParseOptions(int argc, char** argv, const std::string& service_name,
   std::string log_level = "info";
   app.add_option("--config", options.config_path, "YAML configuration file of this service")
       ->check(CLI::ExistingFile);
+  app.add_option("--set", options.sets,
+                 "override one key of the config file: KEY.PATH=VALUE (repeatable; VALUE is YAML, e.g. "
+                 "horizon=16 or integrator.fixed_step_s=1e-4; checked exactly like the file's value)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--robot", options.robot, "Robot name used in topic names rt/<robot>/<topic>")
       ->capture_default_str();
   app.add_option("--domain", options.domain,

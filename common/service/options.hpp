@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -26,6 +27,7 @@ namespace tvmpc::service {
 struct Options {
   std::string service_name;
   std::string config_path;       // empty if --config was not given
+  std::vector<std::string> sets;  // --set KEY.PATH=VALUE overrides of the config file (config::Node::LoadFile)
   std::string robot = "mc";
   uint32_t domain = 0;
   LogLevel log_level = LogLevel::kInfo;

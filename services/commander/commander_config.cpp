@@ -34,8 +34,8 @@ CommanderConfig LoadCommanderConfig(const config::Node& root) {
   return c;
 }
 
-CommanderConfig LoadCommanderConfigFile(const std::string& path) {
-  return LoadCommanderConfig(config::Node::LoadFile(path));
+CommanderConfig LoadCommanderConfigFile(const std::string& path, const std::vector<std::string>& sets) {
+  return LoadCommanderConfig(config::Node::LoadFile(path, sets));
 }
 
 }  // namespace tvmpc::commander

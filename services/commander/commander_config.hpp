@@ -2,6 +2,7 @@
 // configs/commander.yaml: where the commander takes its clock and trunk state from, progress
 // and command pacing, and the interactive (teleop) settings. docs/usage.md lists every key.
 #include <string>
+#include <vector>
 
 #include "services/commander/commander_core.hpp"
 #include "services/commander/teleop.hpp"
@@ -20,6 +21,6 @@ struct CommanderConfig {
 };
 
 CommanderConfig LoadCommanderConfig(const config::Node& root);  // calls Finish()
-CommanderConfig LoadCommanderConfigFile(const std::string& path);
+CommanderConfig LoadCommanderConfigFile(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace tvmpc::commander

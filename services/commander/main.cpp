@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
   if (options.exit_code) return *options.exit_code;
   try {
     if (options.config_path.empty()) throw std::runtime_error("--config FILE is required (configs/commander.yaml)");
-    const auto cfg = tvmpc::commander::LoadCommanderConfigFile(options.config_path);
+    const auto cfg = tvmpc::commander::LoadCommanderConfigFile(options.config_path, options.sets);
     if (flags.scenario_path.empty()) return tvmpc::commander::RunInteractive(options, cfg, flags);
     return tvmpc::commander::RunScenario(options, cfg, flags);
   } catch (const std::exception& e) {

@@ -24,9 +24,9 @@ void CheckSigns(const config::Node& node, const std::string& key,
 
 }  // namespace
 
-HwBridgeConfig LoadHwBridgeConfig(const std::string& path) {
+HwBridgeConfig LoadHwBridgeConfig(const std::string& path, const std::vector<std::string>& sets) {
   HwBridgeConfig cfg;
-  const config::Node root = config::Node::LoadFile(path);
+  const config::Node root = config::Node::LoadFile(path, sets);
   cfg.rate_hz = root.Get<double>("rate_hz");
   root.Check(cfg.rate_hz >= 50.0 && cfg.rate_hz <= 2000.0, "rate_hz", "a rate in [50, 2000] Hz");
   cfg.dry_run = root.Get<bool>("dry_run");

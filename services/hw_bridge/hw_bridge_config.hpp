@@ -3,6 +3,7 @@
 // docs/hardware.md). LoadHwBridgeConfig throws tvmpc::config::ConfigError naming the file and key.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "services/hw_bridge/imu_device.hpp"
 #include "services/hw_bridge/joint_conventions.hpp"
@@ -33,6 +34,6 @@ struct HwBridgeConfig {
   SafetyConfig safety;  // safety.torque_limit_nm is copied from conventions.torque_limit_nm
 };
 
-HwBridgeConfig LoadHwBridgeConfig(const std::string& path);
+HwBridgeConfig LoadHwBridgeConfig(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace tvmpc::hw

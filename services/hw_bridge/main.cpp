@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   try {
     if (options.config_path.empty())
       throw std::runtime_error("--config FILE is required (configs/hw_bridge.yaml)");
-    const tvmpc::hw::HwBridgeConfig cfg = tvmpc::hw::LoadHwBridgeConfig(options.config_path);
+    const tvmpc::hw::HwBridgeConfig cfg = tvmpc::hw::LoadHwBridgeConfig(options.config_path, options.sets);
     return tvmpc::hw::Run(options, cfg, dry_run);
   } catch (const std::exception& e) {
     std::cerr << "hw_bridge: error: " << e.what() << "\n";

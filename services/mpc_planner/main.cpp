@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
   if (options.exit_code) return *options.exit_code;
   try {
     if (options.config_path.empty()) throw std::runtime_error("--config FILE is required (configs/mpc_planner.yaml)");
-    const tvmpc::planner::PlannerConfig cfg = tvmpc::planner::LoadPlannerConfigFile(options.config_path);
+    const tvmpc::planner::PlannerConfig cfg = tvmpc::planner::LoadPlannerConfigFile(options.config_path, options.sets);
     return tvmpc::planner::Run(options, cfg, flags);
   } catch (const std::exception& e) {
     std::cerr << "mpc_planner: error: " << e.what() << "\n";

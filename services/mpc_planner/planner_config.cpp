@@ -80,6 +80,8 @@ PlannerConfig LoadPlannerConfig(const config::Node& root) {
   return c;
 }
 
-PlannerConfig LoadPlannerConfigFile(const std::string& path) { return LoadPlannerConfig(config::Node::LoadFile(path)); }
+PlannerConfig LoadPlannerConfigFile(const std::string& path, const std::vector<std::string>& sets) {
+  return LoadPlannerConfig(config::Node::LoadFile(path, sets));
+}
 
 }  // namespace tvmpc::planner

@@ -3,6 +3,7 @@
 // LoadPlannerConfig* throw config::ConfigError naming the file and the key (unknown gait names, horizon < 2,
 // μ ≤ 0, unknown keys, ...).
 #include <string>
+#include <vector>
 
 #include "common/config/yaml_config.hpp"
 #include "common/gait/footstep_planner.hpp"
@@ -44,6 +45,6 @@ struct PlannerConfig {
 };
 
 PlannerConfig LoadPlannerConfig(const config::Node& root);
-PlannerConfig LoadPlannerConfigFile(const std::string& path);
+PlannerConfig LoadPlannerConfigFile(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace tvmpc::planner

@@ -3,6 +3,7 @@
 //   tvmpc_probe --domain 7 --publish high_cmd --json '{"mode": 3, "gait": 1}'
 // See services/probe/probe.hpp for exit codes and docs/architecture.md for topics.
 
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -44,6 +45,10 @@ int main(int argc, char** argv) {
       argc, argv, "tvmpc_probe", "Print the samples of a tvmpc topic as JSON lines, or publish one",
       &app);
   if (options.exit_code) return *options.exit_code;
+  if (!options.sets.empty() || !options.config_path.empty()) {
+    std::fprintf(stderr, "tvmpc_probe: error: --config/--set: this program reads no config file\n");
+    return 2;
+  }
   if (config.topic.empty() == config.publish_topic.empty()) {
     std::cerr << "tvmpc_probe: error: give exactly one of --topic or --publish (see --help)\n";
     return 2;

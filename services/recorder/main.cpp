@@ -9,6 +9,7 @@
 // (they get the last sample), diagnostics reliably. The log is flushed every 0.5 s and at exit.
 // Heartbeat counters: 0 samples written, 1 bytes written, 2 samples lost (DDS sample-lost status).
 // Exit status: 0 after SIGINT/SIGTERM or the end of a replay, 1 setup error (file, topic), 2 usage.
+#include <cstdio>
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -261,6 +262,10 @@ int main(int argc, char** argv) {
   auto options = tvmpc::service::ParseOptions(argc, argv, "recorder", "Recorder: every topic to a JSON-lines log, or --replay",
                                               &extra);
   if (options.exit_code) return *options.exit_code;
+  if (!options.sets.empty() || !options.config_path.empty()) {
+    std::fprintf(stderr, "recorder: error: --config/--set: this program reads no config file\n");
+    return 2;
+  }
   if (flags.output.empty() && flags.replay.empty()) {
     std::cerr << "recorder: error: --output FILE or --replay FILE is required (see --help)\n";
     return 2;

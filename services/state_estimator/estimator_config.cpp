@@ -4,8 +4,8 @@
 
 namespace tvmpc::estimator {
 
-EstimatorConfig LoadEstimatorConfig(const std::string& path) {
-  const auto root = config::Node::LoadFile(path);
+EstimatorConfig LoadEstimatorConfig(const std::string& path, const std::vector<std::string>& sets) {
+  const auto root = config::Node::LoadFile(path, sets);
   EstimatorConfig cfg;
   cfg.robot_model = model::ReadRobotModelConfig(root.Child("robot_model"));
   cfg.tick_s = root.Get<double>("tick_s");

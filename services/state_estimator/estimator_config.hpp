@@ -1,6 +1,7 @@
 #pragma once
 // Typed config of the state estimator (configs/state_estimator.yaml; every key in docs/estimation.md).
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -24,6 +25,6 @@ struct EstimatorConfig {
 };
 
 // Throws config::ConfigError naming the file and key.
-EstimatorConfig LoadEstimatorConfig(const std::string& path);
+EstimatorConfig LoadEstimatorConfig(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace tvmpc::estimator

@@ -46,8 +46,8 @@ LeapFlightConfig ReadLeapFlight(const config::Node& node) {
 
 }  // namespace
 
-WbcConfig LoadWbcConfig(const std::string& path) {
-  const auto root = config::Node::LoadFile(path);
+WbcConfig LoadWbcConfig(const std::string& path, const std::vector<std::string>& sets) {
+  const auto root = config::Node::LoadFile(path, sets);
   WbcConfig c;
   c.robot_model = model::ReadRobotModelConfig(root.Child("robot_model"));
   c.rate_hz = root.Get<double>("rate_hz");

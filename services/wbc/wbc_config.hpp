@@ -3,6 +3,7 @@
 // Units are in the key names. Setup-time only: LoadWbcConfig throws config::ConfigError naming
 // the file and key.
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -76,6 +77,6 @@ struct WbcConfig {
   LeapFlightConfig leap_flight;          // optional section `leap_flight` (docs/wbc.md)
 };
 
-WbcConfig LoadWbcConfig(const std::string& path);
+WbcConfig LoadWbcConfig(const std::string& path, const std::vector<std::string>& sets = {});
 
 }  // namespace tvmpc::wbc_service

@@ -122,6 +122,34 @@ class CompositionValidation(unittest.TestCase):
                                            "    ready: none\n    restart"),
                               13, "processes[1].realtime", "common_args: true")
 
+    def test_set_maps_and_set_options_become_set_flags(self):
+        # /bin/echo stands in for a tvmpc executable: --check prints the planned command line.
+        config = os.path.join(self.folder.name, "cfg.yaml")
+        with open(config, "w", encoding="utf-8") as stream:
+            stream.write("horizon: 10\n")
+        text = GOOD.replace("    executable: /bin/true\n    common_args: false\n",
+                            "    executable: /bin/echo\n"
+                            f"    config: {config}\n"
+                            "    set: {horizon: 16, tv_mpc.qp_solver: riccati_ipm, velocity: [0.5, 0, 0]}\n")
+        _, result = self.launch(text, "--set", "second:horizon=20")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn(f"--config {config} --robot mc --domain 7 --set horizon=16 "
+                      '--set tv_mpc.qp_solver="riccati_ipm" --set velocity=[0.5, 0, 0] --set horizon=20',
+                      result.stdout)
+        self.assert_one_error(text.replace("horizon: 16", "horizon: {a: 1}"), 13, "processes[1].set",
+                              "got a mapping")
+        self.assert_one_error(text.replace("horizon: 16", "2horizon: 16"), 13, "processes[1].set",
+                              "not a config key path")
+        self.assert_one_error(text.replace(f"    config: {config}\n", ""), 12, "processes[1].set",
+                              "needs 'config:'")
+        self.assert_one_error(text, 0, "--set third:", "no process named 'third'",
+                              args=["--set", "third:horizon=1"])
+        self.assert_one_error(text, 0, "--set first:", "no config file",
+                              args=["--set", "first:horizon=1"])
+        _, result = self.launch(text, "--set", "second-horizon")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("expected PROCESS:KEY.PATH=VALUE", result.stderr)
+
     def test_missing_required_key(self):
         self.assert_one_error(GOOD.replace("    executable: /bin/true\n", ""), 10,
                               "processes[1]", "missing required key 'executable'")

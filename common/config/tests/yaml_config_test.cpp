@@ -72,6 +72,46 @@ TEST(YamlConfig, DuplicateKeysAreErrorsNamingFileLineAndPath) {
   EXPECT_EQ(ok.Child("b").Get<int>("kp"), 2);
 }
 
+TEST(YamlConfig, SetOverridesAreValidatedLikeTheFile) {
+  const std::string text = "rate_hz: 500\ngains:\n  kp: 1.0\n  kd: 2.0\nmode: walk\n";
+  // Scalars, nested keys, lists and a key the file leaves out (an optional one) are set before anything is read.
+  const Node n = Node::FromString(text, "s.yaml", {"rate_hz=1000", "gains.kd=0.5", "offset=[1, 0, 0]"});
+  EXPECT_EQ(n.Get<int>("rate_hz"), 1000);
+  const Node gains = n.Child("gains");
+  EXPECT_DOUBLE_EQ(gains.Get<double>("kd"), 0.5);
+  EXPECT_DOUBLE_EQ(gains.Get<double>("kp"), 1.0);
+  EXPECT_EQ(n.GetVector("offset", 3), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(n.Get<std::string>("mode"), "walk");
+  n.Finish();
+  // Wrong type and out-of-range values fail where the file's would, saying where the value came from.
+  const Node bad = Node::FromString(text, "s.yaml", {"gains.kp=fast"});
+  const std::string type = ErrorOf([&] { bad.Child("gains").Get<double>("kp"); });
+  EXPECT_NE(type.find("s.yaml: key 'gains.kp'"), std::string::npos) << type;
+  EXPECT_NE(type.find("(given with --set)"), std::string::npos) << type;
+  const Node range = Node::FromString(text, "s.yaml", {"rate_hz=-1"});
+  const std::string check = ErrorOf([&] { range.Check(range.Get<int>("rate_hz") > 0, "rate_hz", "> 0"); });
+  EXPECT_NE(check.find("(given with --set)"), std::string::npos) << check;
+  // A misspelt key is an unknown key (Finish), also below a mapping the override created.
+  for (const char* misspelt : {"gains.kq=1", "gain.kp=1"}) {
+    const Node u = Node::FromString(text, "s.yaml", {misspelt});
+    const std::string unknown = ErrorOf([&] {
+      u.Get<int>("rate_hz");
+      const Node g = u.Child("gains");
+      g.Get<double>("kp");
+      g.Get<double>("kd");
+      u.Get<std::string>("mode");
+      u.Finish();
+    });
+    EXPECT_NE(unknown.find("unknown key"), std::string::npos) << misspelt << ": " << unknown;
+    EXPECT_NE(unknown.find("(given with --set)"), std::string::npos) << misspelt << ": " << unknown;
+  }
+  // Malformed overrides.
+  for (const char* malformed : {"rate_hz", "=5", "gains..kp=1", "rate_hz=", "rate_hz=[1, 2", "rate_hz.x=1"}) {
+    const std::string e = ErrorOf([&] { Node::FromString(text, "s.yaml", {malformed}); });
+    EXPECT_NE(e.find("--set"), std::string::npos) << malformed << ": " << e;
+  }
+}
+
 TEST(YamlConfig, SyntaxErrorsAndMissingFiles) {
   const std::string syntax = ErrorOf([] { Node::FromString("a: [1, 2\nb: 3\n", "bad.yaml"); });
   EXPECT_NE(syntax.find("bad.yaml:"), std::string::npos) << syntax;

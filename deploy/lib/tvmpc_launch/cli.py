@@ -74,7 +74,23 @@ def _parser(repo):
                         help="stop successfully S seconds after every process is up")
     parser.add_argument("--check", action="store_true",
                         help="only validate the composition and print the command lines")
+    parser.add_argument("--set", action="append", default=[], metavar="PROCESS:KEY.PATH=VALUE",
+                        help="override one key of a process's config file (repeatable; after the "
+                             "composition's own `set:`; VALUE is YAML, checked by the process like "
+                             "the file's value), e.g. mpc_planner:horizon=16")
     return parser
+
+
+def parse_sets(texts):
+    """["process:key.path=value", ...] -> (("process", "key.path=value"), ...); ValueError naming a bad one."""
+    pairs = []
+    for text in texts:
+        process, colon, rest = text.partition(":")
+        key, equals, _ = rest.partition("=")
+        if not colon or not process or not equals or not key:
+            raise ValueError(f"--set {text!r}: expected PROCESS:KEY.PATH=VALUE")
+        pairs.append((process, rest))
+    return tuple(pairs)
 
 
 def _usage_error(text):
@@ -97,6 +113,10 @@ def main(argv=None):
         return _usage_error(f"--scenario: no such file: {args.scenario}")
     if not os.path.isdir(build_dir):
         return _usage_error(f"--build-dir: no such directory: {build_dir}")
+    try:
+        sets = parse_sets(args.set)
+    except ValueError as error:
+        return _usage_error(str(error))
 
     path = comp.find_composition(args.composition, repo)
     lease = None
@@ -108,7 +128,7 @@ def main(argv=None):
             domain = lease.domain
         options = comp.RunOptions(repo=repo, build_dir=build_dir, domain=domain,
                                   lockstep=args.lockstep, record=args.record,
-                                  scenario=args.scenario, summary=args.summary)
+                                  scenario=args.scenario, summary=args.summary, sets=sets)
         plans = comp.plan_run(composition, options)
         terrain_check.check(plans)
         dds_uri = comp.dds_profile_uri(composition, repo)

@@ -9,6 +9,7 @@ the line and the key.
 """
 
 import dataclasses
+import json
 import os
 import re
 import string
@@ -22,6 +23,7 @@ PLACEHOLDERS = ("repo", "build_dir", "domain", "robot", "time_mode", "record", "
 # Placeholders whose value exists only when the matching command-line option is given.
 _OPTIONAL_PLACEHOLDERS = {"record": "--record", "scenario": "--scenario", "summary": "--summary"}
 _NAME_PATTERN = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
+_SET_KEY_PATTERN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
 _RESTART_PATTERN = re.compile(r"^on-failure:([1-9][0-9]*)$")
 TIME_MODES = ("realtime", "lockstep")
 READY_MODES = ("heartbeat", "none")
@@ -52,6 +54,7 @@ class ProcessSpec:
     scenario_arg: str | None
     summary_arg: str | None
     realtime: list  # extra argv: --rt-priority N, --cpus LIST, --lock-memory (from `realtime:`)
+    sets: list  # "key.path=value" overrides of the process's config file (from `set:`), passed as --set
     line: int
     key_lines: dict
 
@@ -92,6 +95,7 @@ class RunOptions:
     record: str | None = None
     scenario: str | None = None
     summary: str | None = None
+    sets: tuple = ()  # ("process", "key.path=value") pairs from the command line, after the file's `set:`
 
 
 @dataclasses.dataclass
@@ -153,6 +157,26 @@ def _read_realtime(reader):
     return argv
 
 
+def _read_sets(reader):
+    """`set: {key.path: value, ...}` as "key.path=value" texts for the executable's --set (the value written as
+    JSON, which is YAML: numbers, booleans, strings and lists keep their type). The executable validates each
+    exactly like the key in its file (unknown key, type, range)."""
+    if not reader.has("set"):
+        return []
+    value = reader.raw("set")
+    if not isinstance(value, dict) or not value:
+        raise reader.error("set", "expected a non-empty mapping of config key paths to values")
+    sets = []
+    for key, item in value.items():
+        if not isinstance(key, str) or not _SET_KEY_PATTERN.match(key):
+            raise reader.error("set", f"{key!r} is not a config key path (names joined by '.')")
+        if item is None or isinstance(item, dict):
+            raise reader.error("set", f"{key}: expected a number, boolean, string or list, got "
+                                      f"{'nothing' if item is None else 'a mapping'}")
+        sets.append(f"{key}={json.dumps(item)}")
+    return sets
+
+
 def _read_process(reader, default_timeout_s):
     name = reader.get_str("name")
     if not _NAME_PATTERN.match(name):
@@ -188,9 +212,13 @@ def _read_process(reader, default_timeout_s):
         scenario_arg=reader.get_str("scenario_arg", None),
         summary_arg=reader.get_str("summary_arg", None),
         realtime=_read_realtime(reader),
+        sets=_read_sets(reader),
         line=reader.line,
         key_lines=reader.key_lines(),
     )
+    if spec.sets and (spec.config is None or not spec.common_args):
+        raise reader.error("set", "overrides keys of the process's config file: needs 'config:' and "
+                                  "'common_args: true' (--set is a shared flag of tvmpc executables)")
     if spec.realtime and not spec.common_args:
         raise reader.error("realtime", "needs 'common_args: true' (the settings are shared flags of tvmpc "
                                        "executables)")
@@ -340,6 +368,16 @@ def plan_run(composition, options):
             raise FileError(composition.path, 0, "processes",
                             f"{option} was given but no process has '{attribute}' to receive it")
 
+    names = {p.name for p in composition.processes}
+    for process, _ in options.sets:
+        if process not in names:
+            raise FileError(composition.path, 0, "processes",
+                            f"--set {process}:...: no process named {process!r} (processes: "
+                            f"{', '.join(sorted(names))})")
+        spec = next(p for p in composition.processes if p.name == process)
+        if spec.config is None or not spec.common_args:
+            raise _process_error(composition, spec, "config",
+                                 f"--set {process}:...: the process has no config file to override")
     plans = []
     for spec in selected_processes(composition, options):
         executable = _resolve_path(
@@ -363,6 +401,8 @@ def plan_run(composition, options):
         if spec.common_args:
             argv += ["--robot", composition.robot, "--domain", str(options.domain)]
             argv += spec.realtime
+        for text in list(spec.sets) + [text for process, text in options.sets if process == spec.name]:
+            argv += ["--set", text]
         argv += [_substitute(composition, spec, "args", a, values) for a in spec.args]
         if time_mode == "lockstep":
             argv += [_substitute(composition, spec, "lockstep_args", a, values)
