@@ -1,6 +1,7 @@
 // Planner core on synthetic inputs: config loading and its errors, plan ticks, plan content (tick tag, contact
 // schedule, forces only on stance feet), the degraded paths (invalid body state, failed solve), gait changes and
 // leaps through the command, and both planners.
+#include <vector>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +20,9 @@ std::string ConfigText(const std::string& planner, const std::string& extra = ""
          std::to_string(late_solve_ms) + "\n" + extra;
 }
 
-PlannerConfig Load(const std::string& text) { return LoadPlannerConfig(config::Node::FromString(text, "test.yaml")); }
+PlannerConfig Load(const std::string& text, const std::vector<std::string>& sets = {}) {
+  return LoadPlannerConfig(config::Node::FromString(text, "test.yaml", sets));
+}
 
 std::string ErrorOf(const std::string& text) {
   try {
@@ -360,7 +363,7 @@ TEST(PlannerCore, LeapCommandSchedulesFlightAndRestarts) {
 // Leap onto a tilted platform (terrain kind leap: planes chosen by the feet): the landing footholds lie on the
 // platform, the plane nearest below the target; once the feet stand on it, their planes are the platform's.
 TEST(PlannerCore, LeapLandsOnThePlaneBelowTheTargetAndFeetThenTakeItsPlane) {
-  PlannerCore core(Load(ConfigText("tv_mpc", "horizon: 20\n")));
+  PlannerCore core(Load(ConfigText("tv_mpc"), {"horizon=20"}));
   gait::TerrainPlane floor, platform;
   platform.point_world = Eigen::Vector3d(0.5, 0, 0.2);
   platform.normal_world = Eigen::Vector3d(-0.342020, 0, 0.939693);
