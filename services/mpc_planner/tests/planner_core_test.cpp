@@ -1,11 +1,11 @@
 // Planner core on synthetic inputs: config loading and its errors, plan ticks, plan content (tick tag, contact
 // schedule, forces only on stance feet), the degraded paths (invalid body state, failed solve), gait changes and
 // leaps through the command, and both planners.
-#include <vector>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common/config/yaml_config.hpp"
 #include "services/mpc_planner/planner_config.hpp"
