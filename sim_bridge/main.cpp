@@ -343,6 +343,7 @@ int main(int argc, char** argv) {
     if (lockstep) cfg.time.mode = sim::TimeMode::kLockstep;
     if (realtime) cfg.time.mode = sim::TimeMode::kRealtime;
     const sim::Terrain terrain = sim::LoadTerrain(cfg.terrain_file);
+    if (options.check_config) return service::CheckedConfig(options, config_path + ", terrain " + cfg.terrain_file);
     SimCore core(cfg, terrain);
     service::ShutdownSignal shutdown;
     Bridge bridge(&core, options, cfg.time.mode == sim::TimeMode::kLockstep, log);

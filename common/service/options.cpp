@@ -65,6 +65,13 @@ std::string SetDefaultDdsConfig() {
   return uri;
 }
 
+int CheckedConfig(const Options& options, const std::string& what) {
+  std::printf("%s: config ok: %s%s\n", options.service_name.c_str(), what.c_str(),
+              options.sets.empty() ? "" : (" (" + std::to_string(options.sets.size()) + " --set)").c_str());
+  std::fflush(stdout);
+  return 0;
+}
+
 Options ParseOptions(int argc, char** argv, const std::string& service_name,
                      const std::string& description, CLI::App* extra) {
   Options options;
@@ -86,6 +93,9 @@ Options ParseOptions(int argc, char** argv, const std::string& service_name,
                  "horizon=16 or integrator.fixed_step_s=1e-4; checked exactly like the file's value)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--check-config", options.check_config,
+               "load and validate the config file(s) with every --set, print one line, exit (0 = valid); "
+               "deploy/launch --check runs this for each process");
   app.add_option("--robot", options.robot, "Robot name used in topic names rt/<robot>/<topic>")
       ->capture_default_str();
   app.add_option("--domain", options.domain,

@@ -28,6 +28,7 @@ struct Options {
   std::string service_name;
   std::string config_path;       // empty if --config was not given
   std::vector<std::string> sets;  // --set KEY.PATH=VALUE overrides of the config file (config::Node::LoadFile)
+  bool check_config = false;     // --check-config: load and validate the config files, then exit (CheckedConfig)
   std::string robot = "mc";
   uint32_t domain = 0;
   LogLevel log_level = LogLevel::kInfo;
@@ -38,6 +39,10 @@ struct Options {
   // command-line error (one line "<service>: error: ..." already printed on stderr).
   std::optional<int> exit_code;
 };
+
+// For --check-config: prints "<service>: config ok: <what>" on stdout and returns 0, the exit status main()
+// returns once every file the service would load has loaded without error (errors exit 1 as at start-up).
+int CheckedConfig(const Options& options, const std::string& what);
 
 // Parses the shared flags (plus those already declared on *extra) and applies the default DDS
 // configuration (SetDefaultDdsConfig). Never exits the process and never throws for user

@@ -294,6 +294,11 @@ int main(int argc, char** argv) {
   try {
     if (options.config_path.empty()) throw std::runtime_error("--config FILE is required (configs/commander.yaml)");
     const auto cfg = tvmpc::commander::LoadCommanderConfigFile(options.config_path, options.sets);
+    if (options.check_config) {
+      if (!flags.scenario_path.empty()) tvmpc::commander::LoadScenarioFile(flags.scenario_path);
+      return tvmpc::service::CheckedConfig(
+          options, options.config_path + (flags.scenario_path.empty() ? "" : ", scenario " + flags.scenario_path));
+    }
     if (flags.scenario_path.empty()) return tvmpc::commander::RunInteractive(options, cfg, flags);
     return tvmpc::commander::RunScenario(options, cfg, flags);
   } catch (const std::exception& e) {

@@ -219,6 +219,7 @@ int main(int argc, char** argv) {
     if (options.config_path.empty())
       throw std::runtime_error("--config FILE is required (configs/hw_bridge.yaml)");
     const tvmpc::hw::HwBridgeConfig cfg = tvmpc::hw::LoadHwBridgeConfig(options.config_path, options.sets);
+    if (options.check_config) return tvmpc::service::CheckedConfig(options, options.config_path);
     return tvmpc::hw::Run(options, cfg, dry_run);
   } catch (const std::exception& e) {
     std::cerr << "hw_bridge: error: " << e.what() << "\n";

@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
   try {
     if (options.config_path.empty()) throw std::runtime_error("--config FILE is required (configs/mpc_planner.yaml)");
     const tvmpc::planner::PlannerConfig cfg = tvmpc::planner::LoadPlannerConfigFile(options.config_path, options.sets);
+    if (options.check_config) return tvmpc::service::CheckedConfig(options, options.config_path);
     return tvmpc::planner::Run(options, cfg, flags);
   } catch (const std::exception& e) {
     std::cerr << "mpc_planner: error: " << e.what() << "\n";

@@ -23,6 +23,7 @@ namespace {
 int Run(const service::Options& options, bool lockstep) {
   const service::Logger log = service::MakeLogger(options);
   const EstimatorConfig cfg = LoadEstimatorConfig(options.config_path, options.sets);
+  if (options.check_config) return service::CheckedConfig(options, options.config_path);
   const model::RobotModel robot = model::LoadRobotModel(cfg.robot_model);
   service::ShutdownSignal shutdown;
 

@@ -197,6 +197,7 @@ int main(int argc, char** argv) {
     const std::string path =
         options.config_path.empty() ? std::string(TVMPC_WBC_SOURCE_DIR) + "/configs/wbc.yaml" : options.config_path;
     const tvmpc::wbc_service::WbcConfig cfg = tvmpc::wbc_service::LoadWbcConfig(path, options.sets);
+    if (options.check_config) return tvmpc::service::CheckedConfig(options, path);
     return tvmpc::wbc_service::Run(options, cfg, lockstep);
   } catch (const std::exception& e) {
     std::cerr << "wbc: error: " << e.what() << "\n";

@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
-"""`--set KEY.PATH=VALUE` on the real executables: each one that reads a config file refuses a misspelt key, a
+"""`--set KEY.PATH=VALUE` and `--check-config` on the real executables: each one that reads a config file refuses a misspelt key, a
 wrong type and a bad value exactly as it refuses them in the file (exit status 1 or 2, the message naming the
 file, the key and "(given with --set)"), the two that read none refuse --set, and an accepted override takes
 effect: the simulator run by deploy/launch with `--set sim_bridge:time.tick_s=0.001` stamps its ground truth at
 1 ms per tick."""
 
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -66,6 +68,44 @@ class ServiceOverrides(unittest.TestCase):
         for executable in ("services/recorder/tvmpc_recorder", "services/probe/tvmpc_probe"):
             with self.subTest(executable=executable):
                 self.assert_refused(run([executable, "--set", "a=1"], self.lease.domain), "reads no config file")
+
+
+class LaunchCheck(unittest.TestCase):
+    """deploy/launch --check runs every process with --check-config: bad overrides and bad scenario files are
+    found before anything starts, in one error line naming the process."""
+
+    def check(self, *args):
+        return subprocess.run([sys.executable, os.path.join(REPO, "deploy", "launch"), "sim_trot", "--check",
+                               "--build-dir", BUILD, "--domain", "5", *args],
+                              capture_output=True, text=True, timeout=4 * LIVENESS_S, check=False)
+
+    def test_check_loads_every_config_with_its_overrides(self):
+        good = self.check("--set", "mpc_planner:horizon=16")
+        self.assertEqual(good.returncode, 0, good.stderr)
+        self.assertIn("--set horizon=16", good.stdout)
+        bad = self.check("--set", "wbc:rate_hz=700")
+        self.assertEqual(bad.returncode, 2, bad.stdout + bad.stderr)
+        lines = [l for l in bad.stderr.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, bad.stderr)
+        self.assertTrue(lines[0].startswith("deploy/launch: error: wbc: "), lines[0])
+        self.assertIn("rate_hz", lines[0])
+        self.assertIn("(given with --set)", lines[0])
+
+    def test_check_loads_the_scenario(self):
+        scenario = os.path.join(REPO, "configs", "scenarios", "trot_forward.yaml")
+        with open(scenario, encoding="utf-8") as f:
+            text = f.read()
+        folder = tempfile.mkdtemp(prefix="tvmpc-check-scenario-")
+        self.addCleanup(shutil.rmtree, folder, True)
+        bad = os.path.join(folder, "bad.yaml")
+        with open(bad, "w", encoding="utf-8") as f:
+            f.write(text.replace("duration_s: 10.0", "duraton_s: 10.0", 1))
+        self.assertNotEqual(text, open(bad, encoding="utf-8").read())
+        self.assertEqual(self.check("--scenario", scenario).returncode, 0)
+        result = self.check("--scenario", bad)
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertIn("commander: ", result.stderr)
+        self.assertIn("bad.yaml: key 'phases[3].duration_s'", result.stderr)
 
 
 class LaunchOverride(unittest.TestCase):

@@ -2,6 +2,7 @@
 
 import argparse
 import os
+import subprocess
 import sys
 
 from tvmpc_launch import composition as comp
@@ -93,6 +94,28 @@ def parse_sets(texts):
     return tuple(pairs)
 
 
+def check_configs(plans, dds_uri):
+    """Runs every process that has a config file (a tvmpc executable: `config:` and common_args) with
+    --check-config, which loads its config, --set overrides, scenario and terrain files and exits. Returns the
+    first failure as one line naming the process, or None."""
+    for plan in plans:
+        if plan.spec.config is None or not plan.spec.common_args:
+            continue
+        env = dict(os.environ)
+        env.update(plan.env)
+        if dds_uri:
+            env["CYCLONEDDS_URI"] = dds_uri
+        try:
+            result = subprocess.run(plan.argv + ["--check-config"], capture_output=True, text=True, env=env,
+                                    timeout=60, check=False)
+        except (OSError, subprocess.TimeoutExpired) as error:
+            return f"{plan.spec.name}: --check-config did not finish: {error}"
+        if result.returncode != 0:
+            lines = [l for l in (result.stderr + result.stdout).splitlines() if l.strip()]
+            return f"{plan.spec.name}: {lines[-1] if lines else f'exit status {result.returncode}'}"
+    return None
+
+
 def _usage_error(text):
     print(f"deploy/launch: error: {text}", file=sys.stderr)
     return EXIT_USAGE
@@ -148,6 +171,9 @@ def main(argv=None):
               f"{time_mode}")
         for plan in plans:
             print("  " + " ".join(plan.argv))
+        problem = check_configs(plans, dds_uri)
+        if problem:
+            return _usage_error(problem)
         return 0
 
     env = dict(os.environ)
