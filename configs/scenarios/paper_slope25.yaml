@@ -1,6 +1,6 @@
 # Paper motion (1): trot up, across and down a 25 deg slope (configs/terrain/slope25.yaml, mu 0.6) with the body
 # aligned to the plane (heuristic 31) and friction pyramids rotated into the plane (planner and WBC). The slope rises
-# towards the world diagonal (1, 1); the robot starts facing up it (configs/sim_bridge_slope25.yaml: yaw 45 deg), then
+# towards the world diagonal (1, 1); the robot starts facing up it (deploy/compositions/paper_slope25.yaml sets the simulator's initial.yaw_rad to 45 deg), then
 # trots up, across (to its left) and down.
 # Run: deploy/launch paper_slope25 --lockstep --summary out.json
 name: paper_slope25

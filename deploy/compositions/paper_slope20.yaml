@@ -13,7 +13,8 @@ heartbeat_timeout_s: 30
 processes:
   - name: sim_bridge
     executable: sim_bridge/tvmpc_sim_bridge
-    config: configs/sim_bridge_slope25.yaml
+    config: configs/sim_bridge.yaml
+    set: {initial.yaw_rad: 0.785398}   # 45 deg: facing up the slope, which rises towards the diagonal
     args: [--terrain, "{repo}/configs/terrain/slope20.yaml"]
     lockstep_args: [--lockstep]
   - name: state_estimator

@@ -84,6 +84,7 @@ def write_slope_variant(out_dir, angle_deg, mu, azimuth_deg, name=None, estimate
     for key in ("urdf_file", "terrain_file"):
         sim[key] = _absolute(sim_base, sim[key])
     sim["initial"]["yaw_rad"] = round(math.radians(azimuth_deg), 6)
+    processes["sim_bridge"].pop("set", None)  # the copy holds the yaw (the base composition's set: is its 45 deg)
     sim_path = os.path.join(out_dir, "sim_bridge.yaml")
     _dump(sim, sim_path, header)
 

@@ -355,7 +355,7 @@ class LeapRealtime(Leap):
 
 class PaperConfigs(unittest.TestCase):
     """The configs the paper compositions use instead of the services' own differ from them in exactly the
-    documented keys (configs/wbc_terrain.yaml, configs/wbc_leap.yaml, configs/sim_bridge_slope25.yaml)."""
+    documented keys (configs/wbc_terrain.yaml, configs/wbc_leap.yaml), and the slope compositions' simulator override."""
 
     def test_wbc_terrain_changes_the_tilt_limit_only(self):
         base, derived = load("wbc_with_planner.yaml"), load("wbc_terrain.yaml")
@@ -378,10 +378,13 @@ class PaperConfigs(unittest.TestCase):
         self.assertEqual(differences(base, derived), ["leap_flight"])
         self.assertTrue(derived["leap_flight"]["joint_space"])
 
-    def test_sim_bridge_slope25_changes_the_start_yaw_only(self):
-        base, derived = load("sim_bridge.yaml"), load("sim_bridge_slope25.yaml")
-        self.assertEqual(differences(base, derived), ["initial.yaw_rad"])
-        self.assertAlmostEqual(derived["initial"]["yaw_rad"], 0.785398, places=6)  # 45 deg: up the diagonal slope
+    def test_slope_compositions_change_the_simulator_start_yaw_only(self):
+        # The shipped simulator config with one override (no near-copy of the file): 45 deg, up the diagonal slope.
+        for name in ("paper_slope25", "paper_slope20", "paper_slope20_estimated"):
+            with open(os.path.join(REPO, "deploy", "compositions", name + ".yaml"), encoding="utf-8") as f:
+                sim = next(p for p in yaml.safe_load(f)["processes"] if p["name"] == "sim_bridge")
+            self.assertEqual(sim["config"], "configs/sim_bridge.yaml", name)
+            self.assertEqual(sim["set"], {"initial.yaw_rad": 0.785398}, name)
 
 
 if __name__ == "__main__":
