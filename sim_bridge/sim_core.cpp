@@ -251,14 +251,14 @@ struct SimCore::Impl {
   // within kMobilityMarginM of touching, once per tick: one O(n) M^-1 product per such pair (the mass matrix and
   // the normal change little within a tick). Only used by the implicit damping.
   void UpdateMobility(const st::State& s, const Terrain& terrain) {
+    if (!(inputs.implicit_damping_step_s > 0.0)) return;  // every inverse_normal_mass stays 0: the plain law
     const SimbodyRobot& r = *robot;
-    const bool wanted = inputs.implicit_damping_step_s > 0.0;
+    std::array<BodyKinematics, kMaxContactBodies> bodies;
+    model.ReadBodies(s, bodies.data());
     for (ContactPair& pair : pairs) {
       pair.inverse_normal_mass = 0.0;
-      if (!wanted) continue;
       const ContactSphere& sp = r.spheres[pair.sphere];
-      const st::MobilizedBody& body = r.matter.getMobilizedBody(sp.body);
-      const st::Transform& X_GB = body.getBodyTransform(s);
+      const st::Transform& X_GB = *bodies[model.sphere_body_slot[pair.sphere]].X_GB;
       SurfaceContact g;
       SphereSurfaceContact(terrain.surfaces[pair.surface], ToEigen(X_GB * sp.center_B), sp.radius_m, &g);
       if (g.depth_m < -kMobilityMarginM) continue;

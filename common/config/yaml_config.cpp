@@ -54,12 +54,10 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, cons
 std::string ApplyOverride(YAML::Node root, const std::string& text, const std::string& file) {
   const size_t eq = text.find('=');
   const std::string path = eq == std::string::npos ? std::string() : text.substr(0, eq);
-  std::vector<std::string> keys;
-  for (size_t start = 0; eq != std::string::npos && start <= path.size();) {
-    const size_t dot = path.find('.', start);
+  std::vector<std::string> keys;  // "a.b.c" -> a, b, c (an empty part, as in "a..b" or "a.", is an error)
+  for (size_t start = 0, dot = 0; !path.empty() && dot != std::string::npos; start = dot + 1) {
+    dot = path.find('.', start);
     keys.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
   }
   if (std::any_of(keys.begin(), keys.end(), [](const std::string& k) { return k.empty(); })) keys.clear();
   if (keys.empty()) throw ConfigError(file + ": --set '" + text + "': expected key.path=value");

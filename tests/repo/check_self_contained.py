@@ -2,11 +2,11 @@
 """Fails if a tracked file of the repository refers to a path outside it.
 
 A user's clone has nothing beside it, so a test, benchmark, script or doc that reads or points at
-`../something` beyond the clone's root, or at a machine's absolute work folders (/work, /home,
-/root, /Users, /mnt), works only on the machine it was written on. Checked, in every tracked text
+`../something` beyond the clone's root, or at a machine's absolute work folders (an absolute path
+whose first folder is work, home, root, Users or mnt), works only on the machine it was written on. Checked, in every tracked text
 file (`git ls-files`; a plain walk when the tree is not a git checkout):
 
-1. absolute paths under /work/, /home/, /root/, /Users/ or /mnt/;
+1. absolute paths whose first folder is one of those five (the pattern ABSOLUTE below);
 2. relative paths that start with `../`: each must name something that exists inside the
    repository, resolved either from the file's own folder or from the repository root.
 
